@@ -37,8 +37,12 @@ robostral_library(robostral_sim_harness
          robostral_platforms_sim_expert
   PRIVATE PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json OpenCV::imgcodecs)
 
+robostral_library(robostral_daemon_io
+  SOURCES io/daemon_io.cpp io/make_io_parts.cpp
+  PUBLIC robostral_runtime robostral_drivers_dds)
+
 add_executable(robostral-navd navd_main.cpp navd.cpp)
-target_link_libraries(robostral-navd PRIVATE robostral_options robostral_runtime robostral_drivers_dds CLI11::CLI11)
+target_link_libraries(robostral-navd PRIVATE robostral_options robostral_daemon_io CLI11::CLI11)
 install(TARGETS robostral-navd RUNTIME DESTINATION bin)
 
 add_executable(robostral-nav nav/nav_main.cpp nav/eval_command.cpp)

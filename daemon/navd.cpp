@@ -7,11 +7,12 @@
 #include <thread>
 
 #include "daemon/config/daemon_config.hpp"
+#include "daemon/io/daemon_io.hpp"
+#include "daemon/io/make_io_parts.hpp"
 #include "daemon/runtime/make_platform.hpp"
 #include "daemon/runtime/make_runtime_policy.hpp"
 #include "daemon/runtime/runtime.hpp"
 #include "daemon/runtime/runtime_threads.hpp"
-#include "daemon/service/rate_limited_log.hpp"
 #include "daemon/service/shutdown_signals.hpp"
 #include "daemon/service/systemd_notifier.hpp"
 #include "drivers/camera/make_camera.hpp"
@@ -106,38 +107,42 @@ int run_navd(const NavdOptions& options) {
   }
   RuntimeThreads threads(runtime);
   for (const std::string& warning : threads.start(config->rt)) spdlog::warn("{}", warning);
+
+  Result<std::vector<std::unique_ptr<IoPart>>> io_parts =
+      make_io_parts(*config, runtime, dds->participant.get());
+  if (!io_parts) {
+    spdlog::error("{}", io_parts.status().message());
+    threads.stop();
+    (void)runtime.stop(monotonic_now());
+    return kExitStartFailed;
+  }
+  DaemonIo io(runtime, notifier, std::move(io_parts).value(),
+              static_cast<Duration>(1e9 / config->rt.io.rate_hz));
+  if (!options.instruction.empty()) {
+    if (Status s = runtime.instruct(options.instruction); !s) spdlog::error("{}", s.message());
+  }
+  if (Status s = io.start(dds->loop.get()); !s) {
+    spdlog::error("io thread: {}", s.message());
+    threads.stop();
+    (void)runtime.stop(monotonic_now());
+    return kExitStartFailed;
+  }
   notifier.ready();
   spdlog::info("robostral-navd ready: platform {} ({}), VLM {}", config->platform.name, config->platform.type,
                config->planner.url);
 
-  if (!options.instruction.empty()) {
-    if (Status s = runtime.instruct(options.instruction); !s) spdlog::error("{}", s.message());
-  }
-
-  // The io thread: 50 Hz by default.
-  const auto period = std::chrono::nanoseconds(static_cast<Duration>(1e9 / config->rt.io.rate_hz));
-  RateLimitedLog log;
+  // The main thread only waits for a signal (or, with --exit-when-idle, the end of the episode).
   int signal = 0;
-  bool was_healthy = true;
   while ((signal = signals->poll()) == 0) {
-    const Timestamp now = monotonic_now();
-    runtime.io_step(now);
-    const bool healthy = runtime.control_healthy(now);
-    notifier.watchdog_step(now, healthy);
-    if (!healthy && was_healthy) {
-      log.log(now, spdlog::level::err, "control-health",
-              "control loop stalled or missing deadlines: watchdog withheld");
-    }
-    was_healthy = healthy;
-    if (options.exit_when_idle && runtime.state() == LifecycleState::kIdle &&
-        runtime.snapshot().episodes_finished > 0) {
+    if (options.exit_when_idle && io.episodes_finished() > 0) {
       spdlog::info("episode finished: exiting as asked (--exit-when-idle)");
       break;
     }
-    std::this_thread::sleep_for(period);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (signal != 0) spdlog::info("{} received: stopping the robot", signal == SIGTERM ? "SIGTERM" : "SIGINT");
   notifier.stopping();
+  io.stop(monotonic_now());
   threads.stop();
   const Status stopped = runtime.stop(monotonic_now());
   if (dds->loop) dds->loop->stop();

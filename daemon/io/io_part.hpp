@@ -1,0 +1,25 @@
+// IoPart: a piece of the io thread's work that runs after each Runtime::io_step — the DDS API, the
+// recorder, the simulation harness. Everything an IoPart does happens on the io thread, which owns
+// every DDS write, file write and log line that the other threads hand over.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <vector>
+
+#include "core/time.hpp"
+
+namespace robostral {
+
+class IoPart {
+ public:
+  virtual ~IoPart() = default;
+  // Called at the io rate (rt.io.rate_hz) and whenever one of readers() has data; never blocks.
+  virtual void step(Timestamp now) = 0;
+  // Called once on the io thread when the daemon stops, before the robot is stopped.
+  virtual void stop(Timestamp /*now*/) {}
+  // DDS readers whose samples should wake the io thread at once (commands), if any.
+  virtual std::vector<dds_entity_t> readers() const { return {}; }
+};
+
+}  // namespace robostral
