@@ -35,6 +35,9 @@ class PolicyLoop {
   const PolicyLoopCounters& counters() const { return counters_; }
   const OdometryHistory& history() const { return history_; }
   const Status& last_error() const { return last_error_; }
+  // The newest published chunk and the odometry pose at its t0 (the chunk's origin in the odom frame).
+  const ActionChunk& last_chunk() const { return chunk_; }
+  const Pose2& last_chunk_origin() const { return base_.pose; }
 
  private:
   Policy& policy_;

@@ -141,7 +141,11 @@ void Runtime::forward_waypoints() {
 }
 
 void Runtime::policy_step(Timestamp now) {
+  const std::uint64_t published = policy_loop_.counters().published;
   policy_loop_.step(now);
+  if (policy_loop_.counters().published != published) {
+    io_plans_.write(PlannedChunk{policy_loop_.last_chunk(), policy_loop_.last_chunk_origin()});
+  }
 }
 
 void Runtime::control_step(Timestamp now) {
@@ -165,6 +169,7 @@ void Runtime::follow_control_mode(ControlMode mode, SafetyReason reason) {
 void Runtime::drain_telemetry() {
   ControlTelemetry record;
   while (mailboxes_.telemetry.try_pop(record)) {
+    for (const TelemetryObserver& observer : telemetry_observers_) observer(record);
     switch (record.kind) {
       case ControlTelemetry::Kind::kTick:
         snapshot_.stamp = record.stamp;
@@ -192,6 +197,8 @@ void Runtime::io_step(Timestamp /*now*/) {
   drain_telemetry();
   Waypoint waypoint;
   if (io_waypoints_.read(waypoint)) snapshot_.waypoint = waypoint;
+  PlannedChunk plan;
+  if (io_plans_.read(plan)) snapshot_.plan = plan;
   const std::uint64_t stops = episodes_stopped_.load(std::memory_order_acquire);
   if (stops != stops_seen_) {
     stops_seen_ = stops;

@@ -9,10 +9,12 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "controllers/control_loop.hpp"
 #include "controllers/control_mailboxes.hpp"
@@ -40,6 +42,12 @@ struct RuntimeParts {
   std::unique_ptr<Policy> policy;
 };
 
+// A chunk the policy published, with its origin in the odometry frame (for /robostral/plan).
+struct PlannedChunk {
+  ActionChunk chunk;
+  Pose2 origin;  // odometry pose at chunk.t0
+};
+
 // The io thread's view of the robot, refreshed by io_step from the control telemetry.
 struct RuntimeSnapshot {
   Timestamp stamp = 0;  // of the newest control tick seen
@@ -52,6 +60,7 @@ struct RuntimeSnapshot {
   std::uint64_t telemetry_drops = 0;
   std::string instruction;              // of the current or last episode
   std::optional<Waypoint> waypoint;     // the newest accepted waypoint
+  std::optional<PlannedChunk> plan;     // the newest chunk (plan->chunk.seq tells a new one)
   std::uint64_t episodes_finished = 0;  // ended by the VLM's STOP
 };
 
@@ -80,6 +89,13 @@ class Runtime {
   void cancel();                             // ends the episode and brings the robot to rest
   void estop();                              // zero command on the next control tick, latched
   void release();                            // clears the e-stop (or a recovered fault)
+
+  // Called on the io thread for every control telemetry record io_step drains (every tick, every
+  // transition); register before the io thread starts.
+  using TelemetryObserver = std::function<void(const ControlTelemetry&)>;
+  void add_telemetry_observer(TelemetryObserver observer) {
+    telemetry_observers_.push_back(std::move(observer));
+  }
 
   LifecycleState state() const { return lifecycle_.state(); }
   // Why the runtime is in its state ("fault: feedback_timeout", "arrived: ...").
@@ -111,6 +127,7 @@ class Runtime {
   rt::TripleBuffer<Waypoint> planner_out_;       // planner → planner_step (same thread)
   rt::TripleBuffer<Waypoint> policy_waypoints_;  // planner thread → policy
   rt::TripleBuffer<Waypoint> io_waypoints_;      // planner thread → io
+  rt::TripleBuffer<PlannedChunk> io_plans_;      // policy thread → io
   std::unique_ptr<CameraLoop> camera_loop_;
   planner::Planner planner_;
   PolicyLoop policy_loop_;
@@ -127,6 +144,7 @@ class Runtime {
   // io thread state.
   SafetyCommand safety_;
   RuntimeSnapshot snapshot_;
+  std::vector<TelemetryObserver> telemetry_observers_;
   std::uint64_t stops_seen_ = 0;
   bool stop_pending_idle_ = false;
 };
