@@ -67,16 +67,21 @@ Status ControlLoop::stop(Timestamp now) {
 }
 
 void ControlLoop::step(Timestamp now) {
-  timing_.tick_at(now);
+  wake_latency_ns_ = now - timing_.tick_at(now);
   tick(now, timing_.missed_in_a_row());
   timing_.end_tick_at(now);
 }
 
 void ControlLoop::run(const std::atomic<bool>& stop_flag) {
   while (!stop_flag.load(std::memory_order_relaxed)) {
-    timing_.wait_next();
-    tick(rt::monotonic_now_ns(), timing_.missed_in_a_row());
+    // The deadline slept to, before any skip, as the loop's own histogram measures it.
+    const std::int64_t target = timing_.started() ? timing_.next_deadline_ns() : 0;
+    const std::int64_t deadline = timing_.wait_next();
+    const Timestamp woke = rt::monotonic_now_ns();
+    wake_latency_ns_ = woke - (target != 0 ? target : deadline);
+    tick(woke, timing_.missed_in_a_row());
     timing_.end_tick();
+    last_compute_ns_ = rt::monotonic_now_ns() - woke;
   }
 }
 
@@ -89,6 +94,7 @@ void ControlLoop::tick(Timestamp now, std::uint64_t missed_in_a_row) {
   last_tick_ = now;
 
   handle_safety_commands(now);
+  read_teleop(now);
   if (supervisor_.mode() == ControlMode::kFault) handle_fault(now);
   if (!supervisor_.platform_active()) {
     // Chunks planned while the loop was down are void: only one that arrives after the reset moves
@@ -113,6 +119,7 @@ void ControlLoop::tick(Timestamp now, std::uint64_t missed_in_a_row) {
   }
 
   odometry_.update(now, measured_twist());
+  follow_teleop(now);
   take_new_chunk(now);
   const Twist2 body = compute_command(now, dt_s);
   write_command(now, body, dt_s);
@@ -190,9 +197,32 @@ Twist2 ControlLoop::measured_twist() const {
   return twist;
 }
 
+void ControlLoop::read_teleop(Timestamp now) {
+  TeleopCommand command = teleop_;
+  teleop_fresh_ = io_.teleop.read(command) && command.seq != teleop_.seq;
+  if (!teleop_fresh_) return;
+  teleop_ = command;
+  teleop_last_ = now;
+}
+
+void ControlLoop::follow_teleop(Timestamp now) {
+  const bool live = teleop_.seq != 0 && now - teleop_last_ <= seconds(config_.teleop_timeout_s);
+  if (supervisor_.mode() == ControlMode::kTeleop) {
+    if (!live) supervisor_.teleop_released(now);  // compute_command brakes from here
+    return;
+  }
+  // Only a command that arrives now starts teleop: one that was waiting through an e-stop or a
+  // fault never moves the base after the reset.
+  if (teleop_fresh_ && live && supervisor_.teleop_started(now)) {
+    reference_.clear();
+    tracking_error_ = {};
+  }
+}
+
 void ControlLoop::take_new_chunk(Timestamp now) {
   if (!io_.chunks.read(incoming_)) return;
-  if (supervisor_.mode() == ControlMode::kEstop) return;  // chunks planned before a reset are void
+  if (supervisor_.mode() == ControlMode::kEstop) return;   // chunks planned before a reset are void
+  if (supervisor_.mode() == ControlMode::kTeleop) return;  // teleop overrides the planner
   const ChunkVerdict verdict =
       reference_.set_chunk(incoming_, odometry_.history(), now, seconds(config_.chunk_anchor_tolerance_s));
   if (verdict == ChunkVerdict::kAccepted) {
@@ -211,6 +241,7 @@ void ControlLoop::take_new_chunk(Timestamp now) {
 
 Twist2 ControlLoop::compute_command(Timestamp now, double dt_s) {
   tracking_error_ = {};
+  if (supervisor_.mode() == ControlMode::kTeleop) return limiter_.track(teleop_.twist, dt_s);
   if (supervisor_.mode() == ControlMode::kTracking) {
     const std::optional<ReferencePoint> ref = reference_.at(now);
     if (!ref) {
@@ -265,6 +296,8 @@ void ControlLoop::publish(Timestamp now, std::uint64_t missed_in_a_row) {
   record.tracking_error = tracking_error_;
   record.wheels = command_.wheels;
   record.missed_deadlines_in_a_row = missed_in_a_row;
+  record.wake_latency_ns = wake_latency_ns_;
+  record.compute_ns = last_compute_ns_;
   static_cast<void>(io_.telemetry.try_push(record));
 }
 

@@ -5,6 +5,10 @@
 // evaluator call step(now) in simulated time. Nothing allocates after construction (on the success
 // path: an error Status from the platform carries whatever message the platform made).
 //
+// Teleop: a new TeleopCommand in the mailbox overrides the chunks (mode teleop) from idle, tracking
+// or stopping, never from e-stop or fault; after teleop_timeout_s without one the loop brakes at the
+// deceleration limits, and the next chunk that arrives resumes tracking.
+//
 // Faults (rule 5): zero the command, deactivate, then call Platform::configure() with exponential
 // back-off until it succeeds; the platform is activated again only on a reset command.
 #pragma once
@@ -59,6 +63,8 @@ class ControlLoop {
   void handle_fault(Timestamp now);
   void enter_fault(Timestamp now, SafetyReason reason);
   Twist2 measured_twist() const;
+  void read_teleop(Timestamp now);
+  void follow_teleop(Timestamp now);
   void take_new_chunk(Timestamp now);
   Twist2 compute_command(Timestamp now, double dt_s);
   void write_command(Timestamp now, const Twist2& body, double dt_s);
@@ -87,6 +93,13 @@ class ControlLoop {
   Pose2 tracking_error_;
   ActionChunk incoming_;
   SafetyCommand safety_seen_;
+  // Teleop.
+  TeleopCommand teleop_;
+  bool teleop_fresh_ = false;  // a new command arrived on this tick
+  Timestamp teleop_last_ = 0;  // when the newest command arrived
+  // Timing for the telemetry record.
+  std::int64_t wake_latency_ns_ = 0;
+  std::int64_t last_compute_ns_ = 0;
   // Fault recovery.
   bool link_ok_ = false;
   Timestamp next_retry_ = 0;

@@ -8,6 +8,7 @@
 
 #include "controllers/platform_interface.hpp"
 #include "controllers/safety_supervisor.hpp"
+#include "controllers/teleop_command.hpp"
 #include "controllers/trajectory_reference.hpp"
 #include "core/action_chunk.hpp"
 #include "core/base_state.hpp"
@@ -50,6 +51,10 @@ struct ControlTelemetry {
   Pose2 tracking_error;  // the reference seen from the base (zero when not tracking)
   WheelSet wheels;       // wheel command (empty for twist-level platforms)
   std::uint64_t missed_deadlines_in_a_row = 0;
+  // Timing for diagnostics, so the io thread never reads the loop's histograms across threads:
+  // this tick's wake-up latency (wake - the deadline slept to) and the previous tick's compute time.
+  std::int64_t wake_latency_ns = 0;
+  std::int64_t compute_ns = 0;
 };
 
 // 10 s of ticks at 100 Hz: the io thread drains it at 50 Hz, so it only fills if that thread stalls.
@@ -58,6 +63,7 @@ inline constexpr std::size_t kControlTelemetryCapacity = 1024;
 struct ControlMailboxes {
   rt::TripleBuffer<ActionChunk> chunks;                                 // policy → control
   rt::TripleBuffer<SafetyCommand> safety;                               // io → control
+  rt::TripleBuffer<TeleopCommand> teleop;                               // io → control
   rt::TripleBuffer<BaseState> state;                                    // control → policy, io
   rt::SpscRing<ControlTelemetry, kControlTelemetryCapacity> telemetry;  // control → io
 };

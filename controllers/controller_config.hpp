@@ -50,6 +50,9 @@ struct ControllerConfig {
   int missed_deadlines_fault = 10;     // this many missed control deadlines in a row is a fault
   double fault_retry_initial_s = 0.1;  // first reconnection attempt after a fault, then doubling
   double fault_retry_max_s = 5.0;      // the longest wait between reconnection attempts
+  // Teleop (/robostral/teleop) overrides the chunks while commands keep arriving; this long without
+  // one releases it and the base brakes at the deceleration limits.
+  double teleop_timeout_s = 0.5;
 };
 
 }  // namespace robostral

@@ -8,6 +8,7 @@ std::string_view to_string(ControlMode mode) {
     case ControlMode::kIdle: return "idle";
     case ControlMode::kTracking: return "tracking";
     case ControlMode::kStopping: return "stopping";
+    case ControlMode::kTeleop: return "teleop";
     case ControlMode::kEstop: return "estop";
     case ControlMode::kFault: return "fault";
   }
@@ -31,6 +32,8 @@ std::string_view to_string(SafetyReason reason) {
     case SafetyReason::kWriteError: return "write_error";
     case SafetyReason::kActivateFailed: return "activate_failed";
     case SafetyReason::kReconnected: return "reconnected";
+    case SafetyReason::kTeleopStarted: return "teleop_started";
+    case SafetyReason::kTeleopReleased: return "teleop_released";
   }
   return "unknown";
 }
@@ -97,6 +100,18 @@ void SafetySupervisor::reference_ended(Timestamp now) {
 
 void SafetySupervisor::reached_standstill(Timestamp now) {
   if (mode_ == ControlMode::kStopping) go(now, ControlMode::kIdle, SafetyReason::kStandstill);
+}
+
+bool SafetySupervisor::teleop_started(Timestamp now) {
+  if (mode_ != ControlMode::kIdle && mode_ != ControlMode::kTracking && mode_ != ControlMode::kStopping) {
+    return mode_ == ControlMode::kTeleop;
+  }
+  go(now, ControlMode::kTeleop, SafetyReason::kTeleopStarted);
+  return true;
+}
+
+void SafetySupervisor::teleop_released(Timestamp now) {
+  if (mode_ == ControlMode::kTeleop) go(now, ControlMode::kStopping, SafetyReason::kTeleopReleased);
 }
 
 bool SafetySupervisor::pop_transition(ModeTransition& out) {

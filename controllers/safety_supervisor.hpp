@@ -18,7 +18,8 @@ enum class ControlMode : std::uint8_t {
   kInactive,  // not started, or stopped on request: motors disabled
   kIdle,      // active, holding still, waiting for a chunk
   kTracking,  // following a chunk
-  kStopping,  // the chunk ran out: braking to a stop at the deceleration limits
+  kStopping,  // the chunk ran out (or teleop was released): braking to a stop at the deceleration limits
+  kTeleop,    // following teleop commands (they override chunks; released after silence)
   kEstop,     // latched e-stop: zero command until an explicit reset
   kFault,     // platform error, feedback timeout or missed deadlines: motors disabled until reset
 };
@@ -40,6 +41,8 @@ enum class SafetyReason : std::uint8_t {
   kWriteError,       // Platform::write failed
   kActivateFailed,   // Platform::activate failed during recovery
   kReconnected,      // Platform::configure succeeded while in fault: a reset may now recover
+  kTeleopStarted,    // a teleop command arrived: it overrides the chunks
+  kTeleopReleased,   // no teleop command for teleop_timeout_s: braking to a stop
 };
 std::string_view to_string(SafetyReason reason);
 
@@ -55,7 +58,10 @@ class SafetySupervisor {
   ControlMode mode() const { return mode_; }
   bool estop_latched() const { return estop_latched_; }
   // The platform may be commanded to move (tracking or braking).
-  bool motion_allowed() const { return mode_ == ControlMode::kTracking || mode_ == ControlMode::kStopping; }
+  bool motion_allowed() const {
+    return mode_ == ControlMode::kTracking || mode_ == ControlMode::kStopping ||
+           mode_ == ControlMode::kTeleop;
+  }
   // The platform is enabled (any mode between start and stop except fault).
   bool platform_active() const { return mode_ != ControlMode::kInactive && mode_ != ControlMode::kFault; }
 
@@ -77,6 +83,9 @@ class SafetySupervisor {
   void chunk_accepted(Timestamp now);      // idle or stopping → tracking
   void reference_ended(Timestamp now);     // tracking → stopping
   void reached_standstill(Timestamp now);  // stopping → idle
+  // Teleop never clears an e-stop or a fault: it only starts from idle, tracking or stopping.
+  bool teleop_started(Timestamp now);   // idle, tracking or stopping → teleop; returns whether it did
+  void teleop_released(Timestamp now);  // teleop → stopping
 
   // Transitions recorded since the last pop, oldest first. At most kQueue are kept per tick.
   bool pop_transition(ModeTransition& out);

@@ -13,6 +13,8 @@ robostral_library(robostral_config
     config/dds_platform_sections.cpp
     config/rt_section.cpp
     config/recording_section.cpp
+    config/api_section.cpp
+    config/simulation_section.cpp
   PUBLIC robostral_core yaml-cpp)
 
 robostral_library(robostral_daemon_service
@@ -22,6 +24,7 @@ robostral_library(robostral_daemon_service
 
 robostral_library(robostral_recording
   SOURCES recording/ros2_cdr_messages.cpp recording/mcap_writer.cpp recording/recorder.cpp
+          recording/mcap_reader.cpp recording/ros2_cdr_decoders.cpp
   PUBLIC robostral_core)
 
 robostral_library(robostral_runtime
@@ -31,21 +34,40 @@ robostral_library(robostral_runtime
          robostral_platforms_agilex robostral_platforms_galaxea_r1 robostral_platforms_ros2_cmd_vel
          robostral_platforms_unitree_go2 robostral_platforms_px4)
 
+# The io thread's recorder and `robostral-nav replay` (daemon/recording/recording_part.hpp, replay.hpp).
+robostral_library(robostral_recording_part
+  SOURCES recording/recorded_config.cpp recording/recording_part.cpp
+  PUBLIC robostral_runtime robostral_recording robostral_drivers_dds
+  PRIVATE nlohmann_json::nlohmann_json OpenCV::imgcodecs)
+robostral_library(robostral_replay
+  SOURCES recording/replay.cpp
+  PUBLIC robostral_recording_part
+  PRIVATE nlohmann_json::nlohmann_json)
+
 robostral_library(robostral_sim_harness
-  SOURCES sim/expert_server.cpp sim/episode_runner.cpp
+  SOURCES sim/expert_server.cpp sim/episode_runner.cpp sim/episode_report.cpp sim/sim_world.cpp
+          sim/sim_world_platform.cpp sim/sim_episode_part.cpp
   PUBLIC robostral_runtime robostral_platforms_sim robostral_platforms_sim_world robostral_platforms_sim_render
-         robostral_platforms_sim_expert
+         robostral_platforms_sim_expert robostral_recording_part
   PRIVATE PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json OpenCV::imgcodecs)
+
+# The DDS API: commands in, odometry, plan, waypoint, status and diagnostics out (daemon/api).
+robostral_library(robostral_daemon_api
+  SOURCES api/command_checks.cpp api/diagnostics.cpp api/ros_api_messages.cpp api/status_report.cpp
+          api/daemon_api.cpp
+  PUBLIC robostral_runtime robostral_drivers_dds
+  PRIVATE nlohmann_json::nlohmann_json)
 
 robostral_library(robostral_daemon_io
   SOURCES io/daemon_io.cpp io/make_io_parts.cpp
-  PUBLIC robostral_runtime robostral_drivers_dds)
+  PUBLIC robostral_runtime robostral_drivers_dds robostral_daemon_api robostral_sim_harness)
 
 add_executable(robostral-navd navd_main.cpp navd.cpp)
 target_link_libraries(robostral-navd PRIVATE robostral_options robostral_daemon_io CLI11::CLI11)
 install(TARGETS robostral-navd RUNTIME DESTINATION bin)
 
-add_executable(robostral-nav nav/nav_main.cpp nav/eval_command.cpp)
-target_link_libraries(robostral-nav PRIVATE robostral_options robostral_sim_harness CLI11::CLI11
+add_executable(robostral-nav nav/nav_main.cpp nav/eval_command.cpp nav/episodes_command.cpp nav/replay_command.cpp nav/api_client.cpp
+                             nav/api_commands.cpp)
+target_link_libraries(robostral-nav PRIVATE robostral_options robostral_sim_harness robostral_replay robostral_daemon_api CLI11::CLI11
                                             nlohmann_json::nlohmann_json)
 install(TARGETS robostral-nav RUNTIME DESTINATION bin)

@@ -15,6 +15,7 @@
 #include "daemon/runtime/runtime_threads.hpp"
 #include "daemon/service/shutdown_signals.hpp"
 #include "daemon/service/systemd_notifier.hpp"
+#include "daemon/sim/sim_world.hpp"
 #include "drivers/camera/make_camera.hpp"
 #include "drivers/dds/dds_io_loop.hpp"
 #include "drivers/dds/dds_participant.hpp"
@@ -33,7 +34,8 @@ struct DdsContext {
 
 Result<DdsContext> open_dds(const DaemonConfig& config) {
   DdsContext dds;
-  if (!config.dds.enabled && !platform_uses_dds(config.platform)) return dds;
+  if (!config.dds.enabled && !platform_uses_dds(config.platform) && config.camera.source != "ros2")
+    return dds;
   Result<std::unique_ptr<dds::Participant>> participant = dds::Participant::open(config.dds);
   if (!participant) return participant.status();
   dds.participant = std::move(participant).value();
@@ -43,14 +45,21 @@ Result<DdsContext> open_dds(const DaemonConfig& config) {
   return dds;
 }
 
-Result<RuntimeParts> make_parts(const DaemonConfig& config, DdsContext& dds, const Clock& clock) {
+Result<RuntimeParts> make_parts(const DaemonConfig& config, DdsContext& dds, const Clock& clock,
+                                sim::SimWorld* world) {
   RuntimeParts parts;
-  Result<std::unique_ptr<Platform>> platform =
-      make_platform(config.platform, dds.participant.get(), dds.loop.get());
-  if (!platform) return platform.status();
-  parts.platform = std::move(platform).value();
-  if (config.camera.source != "sim" && config.camera.source != "ros2") {
-    Result<std::unique_ptr<Camera>> camera = make_camera(config.camera);
+  if (world != nullptr) {
+    parts.platform = world->take_platform();
+    parts.camera = world->take_camera();
+  } else {
+    Result<std::unique_ptr<Platform>> platform =
+        make_platform(config.platform, dds.participant.get(), dds.loop.get());
+    if (!platform) return platform.status();
+    parts.platform = std::move(platform).value();
+  }
+  if (world == nullptr && config.camera.source != "sim") {
+    Result<std::unique_ptr<Camera>> camera =
+        make_camera(config.camera, dds.participant.get(), dds.loop.get());
     if (!camera) return camera.status();
     parts.camera = std::move(camera).value();
   }
@@ -66,7 +75,7 @@ Result<RuntimeParts> make_parts(const DaemonConfig& config, DdsContext& dds, con
 }  // namespace
 
 int run_navd(const NavdOptions& options) {
-  const Result<DaemonConfig> config = load_config(options.config_path);
+  Result<DaemonConfig> config = load_config(options.config_path);
   if (!config) {
     spdlog::error("{}", config.status().message());
     return kExitConfigError;
@@ -85,7 +94,22 @@ int run_navd(const NavdOptions& options) {
     return kExitStartFailed;
   }
   MonotonicClock clock;
-  Result<RuntimeParts> parts = make_parts(*config, *dds, clock);
+  // In simulation the world comes first: it starts the expert VLM and points the planner at it.
+  std::unique_ptr<sim::SimWorld> world;
+  if (config->simulation.enabled) {
+    Result<std::unique_ptr<sim::SimWorld>> created = sim::SimWorld::create(*config, clock);
+    if (!created) {
+      spdlog::error("{}", created.status().message());
+      return kExitStartFailed;
+    }
+    world = std::move(created).value();
+    spdlog::info("simulation: scene {}, {}, expert VLM at {}", config->simulation.scene,
+                 world->episodes_source(), config->planner.url);
+    for (const sim::Episode& episode : world->episodes()) {
+      spdlog::info("simulation: episode {}: \"{}\"", episode.id, episode.instruction);
+    }
+  }
+  Result<RuntimeParts> parts = make_parts(*config, *dds, clock, world.get());
   if (!parts) {
     spdlog::error("{}", parts.status().message());
     return kExitStartFailed;
@@ -108,18 +132,18 @@ int run_navd(const NavdOptions& options) {
   RuntimeThreads threads(runtime);
   for (const std::string& warning : threads.start(config->rt)) spdlog::warn("{}", warning);
 
-  Result<std::vector<std::unique_ptr<IoPart>>> io_parts =
-      make_io_parts(*config, runtime, dds->participant.get());
+  Result<IoParts> io_parts = make_io_parts(*config, runtime, dds->participant.get(), world.get());
   if (!io_parts) {
     spdlog::error("{}", io_parts.status().message());
     threads.stop();
     (void)runtime.stop(monotonic_now());
     return kExitStartFailed;
   }
-  DaemonIo io(runtime, notifier, std::move(io_parts).value(),
+  const InstructionSink instruct = io_parts->instruct;
+  DaemonIo io(runtime, notifier, std::move(io_parts->parts),
               static_cast<Duration>(1e9 / config->rt.io.rate_hz));
   if (!options.instruction.empty()) {
-    if (Status s = runtime.instruct(options.instruction); !s) spdlog::error("{}", s.message());
+    if (Status s = instruct(options.instruction); !s) spdlog::error("{}", s.message());
   }
   if (Status s = io.start(dds->loop.get()); !s) {
     spdlog::error("io thread: {}", s.message());

@@ -8,6 +8,7 @@ robostral_library(robostral_planner
     qwen_smart_resize.cpp
     output_parser.cpp
     answer_validator.cpp
+    reply_reader.cpp
     vlm_client.cpp
     planner.cpp
   PUBLIC robostral_core robostral_rt OpenCV::core spdlog::spdlog

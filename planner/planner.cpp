@@ -2,8 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
-#include <nlohmann/json.hpp>
 #include <utility>
+
+#include "planner/reply_reader.hpp"
 
 namespace robostral::planner {
 namespace {
@@ -79,7 +80,7 @@ void Planner::step(Timestamp now) {
     result_.reset();
     lock.unlock();
     in_flight_ = false;
-    finish_call(std::move(reply));
+    finish_call(std::move(reply), now);
   }
   if (!active_ || now < next_call_) return;
   FramePtr frame = frames_.latest();
@@ -101,7 +102,10 @@ void Planner::start_call(const FramePtr& frame, Timestamp now) {
                       frame->capture_time,
                       frame->image.size(),
                       history_.newest().sent_size,
-                      static_cast<int>(history_.size())};
+                      static_cast<int>(history_.size()),
+                      now,
+                      {}};
+  if (log_exchanges_.load(std::memory_order_relaxed)) builder_.build_compact(history_, call_.compact_request);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_body_ = std::move(body);
@@ -114,9 +118,29 @@ void Planner::start_call(const FramePtr& frame, Timestamp now) {
   bump(calls_);
 }
 
-void Planner::finish_call(Result<std::string> reply) {
+void Planner::finish_call(Result<std::string> reply, Timestamp now) {
+  const bool logging = log_exchanges_.load(std::memory_order_relaxed);
+  VlmExchange exchange;
+  if (logging) {
+    exchange.frame_id = call_.frame_id;
+    exchange.capture_time = call_.capture_time;
+    exchange.sent_time = call_.sent_time;
+    exchange.answered_time = now;
+    exchange.native_width = call_.native_size.width;
+    exchange.native_height = call_.native_size.height;
+    exchange.sent_width = call_.sent_size.width;
+    exchange.sent_height = call_.sent_size.height;
+    exchange.image_count = call_.image_count;
+    exchange.request = std::move(call_.compact_request);
+    if (reply) {
+      exchange.reply = reply.value();
+    } else {
+      exchange.error = reply.status().to_string();
+    }
+  }
   if (call_.generation != generation_ || !active_) {
     bump(cancelled_);  // the instruction changed or the episode ended meanwhile: the answer is stale
+    if (logging) log_exchange(std::move(exchange), ExchangeOutcome::kCancelled);
     return;
   }
   if (!reply) {
@@ -124,54 +148,49 @@ void Planner::finish_call(Result<std::string> reply) {
     switch (status.code()) {
       case StatusCode::kTimeout: bump(timeouts_); break;
       case StatusCode::kUnavailable: bump(unavailable_); break;
-      case StatusCode::kCancelled: bump(cancelled_); return;
+      case StatusCode::kCancelled:
+        bump(cancelled_);
+        if (logging) log_exchange(std::move(exchange), ExchangeOutcome::kCancelled);
+        return;
       default: bump(http_errors_); break;
     }
     log_->warn("planner: call on frame {} failed: {}", call_.frame_id, status.to_string());
+    if (logging) {
+      log_exchange(std::move(exchange), status.code() == StatusCode::kTimeout ? ExchangeOutcome::kTimeout
+                                                                              : ExchangeOutcome::kError);
+    }
     return;
   }
-  handle_answer(reply.value());
+  handle_answer(reply.value(), logging ? &exchange : nullptr);
 }
 
-void Planner::handle_answer(const std::string& reply) {
-  const nlohmann::json json = nlohmann::json::parse(reply, nullptr, false);
-  const nlohmann::json* content = nullptr;
-  const nlohmann::json* finish = nullptr;
-  if (json.is_object() && json.contains("choices") && json["choices"].is_array() &&
-      !json["choices"].empty()) {
-    const nlohmann::json& choice = json["choices"][0];
-    if (choice.is_object() && choice.contains("message") && choice["message"].is_object()) {
-      const auto it = choice["message"].find("content");
-      if (it != choice["message"].end() && it->is_string()) content = &*it;
+void Planner::log_exchange(VlmExchange exchange, ExchangeOutcome outcome, std::string reason) {
+  exchange.outcome = outcome;
+  exchange.reason = std::move(reason);
+  exchanges_.push(std::move(exchange));
+}
+
+void Planner::handle_answer(const std::string& reply, VlmExchange* exchange) {
+  const ReplyReading reading = read_reply(
+      reply, parser_, validator_, ImageContext{call_.sent_size, call_.image_count}, call_.native_size);
+  if (const auto* rejection = std::get_if<Rejection>(&reading.result)) {
+    count_reject(rejection->reason, rejection->detail, reading.text);
+    if (exchange != nullptr) {
+      log_exchange(std::move(*exchange), ExchangeOutcome::kRejected,
+                   std::string(to_string(rejection->reason)));
     }
-    if (choice.is_object() && choice.contains("finish_reason")) finish = &choice["finish_reason"];
-  }
-  if (content == nullptr) {
-    count_reject(RejectReason::kBadResponse,
-                 "the reply is not a chat completion with choices[0].message.content", reply);
     return;
   }
-  const std::string& text = content->get_ref<const std::string&>();
-  if (finish != nullptr && finish->is_string() && finish->get<std::string>() == "length") {
-    count_reject(RejectReason::kTruncated, "the model ran out of tokens (raise planner.max_tokens)", text);
-    return;
-  }
-  const ParseResult parsed = parser_.parse(text, ImageContext{call_.sent_size, call_.image_count});
-  if (const auto* rejection = std::get_if<Rejection>(&parsed)) {
-    count_reject(rejection->reason, rejection->detail, text);
-    return;
-  }
-  const ValidationResult valid = validator_.validate(std::get<Answer>(parsed), call_.native_size);
-  if (const auto* rejection = std::get_if<Rejection>(&valid)) {
-    count_reject(rejection->reason, rejection->detail, text);
-    return;
-  }
-  Waypoint waypoint = std::get<Waypoint>(valid);
+  Waypoint waypoint = std::get<Waypoint>(reading.result);
   waypoint.seq = ++seq_;
   waypoint.context_frame_id = call_.frame_id;
   waypoint.context_time = call_.capture_time;
   waypoints_.write(waypoint);
   bump(successes_);
+  if (exchange != nullptr) {
+    exchange->waypoint = waypoint;
+    log_exchange(std::move(*exchange), ExchangeOutcome::kWaypoint);
+  }
 }
 
 void Planner::count_reject(RejectReason reason, const std::string& detail, const std::string& text) {

@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "core/frame_store.hpp"
 #include "core/time.hpp"
@@ -31,6 +32,7 @@
 #include "planner/planner_config.hpp"
 #include "planner/planner_counters.hpp"
 #include "planner/request_builder.hpp"
+#include "planner/vlm_exchange.hpp"
 #include "rt/triple_buffer.hpp"
 
 namespace robostral::planner {
@@ -61,6 +63,12 @@ class Planner {
   // The last rejected answer's reason and text (empty before any).
   const std::string& last_reject_text() const { return last_reject_text_; }
 
+  // Exchange log for the recorder: off until enabled (from any thread); then every finished call
+  // is queued, and the io thread takes them. A full queue drops the oldest (exchanges_dropped()).
+  void enable_exchange_log() { log_exchanges_.store(true, std::memory_order_relaxed); }
+  void take_exchanges(std::vector<VlmExchange>& out) { exchanges_.take(out); }
+  std::uint64_t exchanges_dropped() const { return exchanges_.dropped(); }
+
  private:
   struct CallContext {
     std::uint64_t generation = 0;
@@ -69,11 +77,14 @@ class Planner {
     cv::Size native_size;
     cv::Size sent_size;
     int image_count = 0;
+    Timestamp sent_time = 0;
+    std::string compact_request;  // only while the exchange log is on
   };
   void worker_main();
   void start_call(const FramePtr& frame, Timestamp now);
-  void finish_call(Result<std::string> reply);
-  void handle_answer(const std::string& reply);
+  void finish_call(Result<std::string> reply, Timestamp now);
+  void handle_answer(const std::string& reply, VlmExchange* exchange);
+  void log_exchange(VlmExchange exchange, ExchangeOutcome outcome, std::string reason = {});
   void count_reject(RejectReason reason, const std::string& detail, const std::string& text);
   void bump(std::atomic<std::uint64_t>& counter) { counter.fetch_add(1, std::memory_order_relaxed); }
 
@@ -96,6 +107,8 @@ class Planner {
   std::uint64_t seq_ = 0;
   CallContext call_;
   std::string last_reject_text_;
+  std::atomic<bool> log_exchanges_{false};
+  VlmExchangeQueue exchanges_;
 
   // Hand-off to the worker: one job, one result, under mutex_. The planner thread only ever holds
   // it for a pointer swap (try_lock in step), so it never waits on the HTTP call.

@@ -78,4 +78,15 @@ void RequestBuilder::build(const FrameHistory& history, std::string& out) const 
   out += tail_;
 }
 
+void RequestBuilder::build_compact(const FrameHistory& history, std::string& out) const {
+  out.clear();
+  out += head_;
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    out += R"(,{"type":"image_url","image_url":{"url":)";
+    out += json_string("frame:" + history.at(i).id);
+    out += "}}";
+  }
+  out += tail_;
+}
+
 }  // namespace robostral::planner

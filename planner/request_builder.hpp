@@ -24,6 +24,9 @@ class RequestBuilder {
   void set_instruction(std::string_view instruction);
   // Writes the body for the history's frames into out (reusing its capacity).
   void build(const FrameHistory& history, std::string& out) const;
+  // The same body with each image replaced by {"type":"image_url","image_url":{"url":"frame:<id>"}}
+  // (the frame's stable id): what a recording keeps of a request.
+  void build_compact(const FrameHistory& history, std::string& out) const;
 
   // The JSON schema of the native answer format (also what structured output constrains to).
   static std::string native_schema();

@@ -14,3 +14,12 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test/robostral-navd.service CON
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/robostral-navd.service DESTINATION lib/systemd/system)
 install(FILES robostral-navd.sysusers DESTINATION lib/sysusers.d RENAME robostral-navd.conf)
 install(FILES robostral-navd.tmpfiles DESTINATION lib/tmpfiles.d RENAME robostral-navd.conf)
+
+# One example configuration per platform, under share/ (installing into /etc is left to the
+# administrator: `cp` the one that fits to /etc/robostral-navd/config.yaml, README.md), and the
+# documents the unit and the examples point to.
+install(FILES examples/sim.yaml examples/jetauto.yaml examples/odrive_diff.yaml examples/agilex.yaml
+              examples/galaxea_r1.yaml examples/ros2_cmd_vel.yaml examples/unitree_go2.yaml examples/px4.yaml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/robostral-navd/examples)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/configuration.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -1,3 +1,5 @@
+#include <string_view>
+
 #include "daemon/config/camera_geometry_section.hpp"
 #include "daemon/config/sections.hpp"
 
@@ -16,6 +18,12 @@ void read_camera(ConfigNode& node, CameraConfig& out) {
   node.read("pipeline", out.pipeline);
   node.read("path", out.path);
   node.read("loop", out.loop);
+  node.read("topic", out.topic);
+  if (!out.topic.empty() && (out.topic.size() < 2 || out.topic.front() != '/' || out.topic.back() == '/'))
+    node.fail("topic",
+              "expected a ROS 2 topic name like /camera/image_raw/compressed, got '" + out.topic + "'");
+  node.read_one_of("message", out.message, {"auto", "compressed", "raw"});
+  node.read("max_stamp_age_s", out.max_stamp_age_s, 0.0, 60.0);
   node.read("frozen_timeout_s", out.frozen_timeout_s, 0.0, 3600.0);
   node.read("max_read_failures", out.max_read_failures, 1, 1000);
   node.read("reopen_initial_s", out.reopen_initial_s, 0.01, 600.0);
@@ -30,6 +38,20 @@ void read_camera(ConfigNode& node, CameraConfig& out) {
     node.fail("pipeline", "required when source is gstreamer");
   if ((out.source == "file" || out.source == "folder") && out.path.empty())
     node.fail("path", "required when source is " + out.source);
+}
+
+void resolve_camera_topic(const PlatformConfig& platform, CameraConfig& camera) {
+  if (camera.source != "ros2") return;
+  if (camera.topic.empty()) {
+    // The robot's own camera when the platform has one on a topic.
+    camera.topic = platform.type == "galaxea_r1" ? platform.galaxea_r1.head_camera_topic : kDefaultRos2Topic;
+  }
+  if (camera.message == "auto") {
+    constexpr std::string_view kCompressedSuffix = "/compressed";
+    const bool compressed =
+        camera.topic.size() > kCompressedSuffix.size() && camera.topic.ends_with(kCompressedSuffix);
+    camera.message = compressed ? "compressed" : "raw";
+  }
 }
 
 }  // namespace robostral::config

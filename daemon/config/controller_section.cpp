@@ -53,6 +53,7 @@ void read_controller(ConfigNode& node, ControllerConfig& out) {
   node.read("missed_deadlines_fault", out.missed_deadlines_fault, 1, 100000);
   node.read("fault_retry_initial_s", out.fault_retry_initial_s, 0.001, 60.0);
   node.read("fault_retry_max_s", out.fault_retry_max_s, 0.001, 600.0);
+  node.read("teleop_timeout_s", out.teleop_timeout_s, 0.05, 10.0);
   if (out.fault_retry_max_s < out.fault_retry_initial_s) {
     node.fail("fault_retry_max_s", "must be >= fault_retry_initial_s");
   }

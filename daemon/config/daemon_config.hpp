@@ -4,8 +4,10 @@
 #include <string>
 
 #include "controllers/controller_config.hpp"
+#include "daemon/api/api_config.hpp"
 #include "core/status.hpp"
 #include "daemon/recording/recording_config.hpp"
+#include "daemon/sim/simulation_config.hpp"
 #include "drivers/camera/camera_config.hpp"
 #include "drivers/dds/dds_config.hpp"
 #include "planner/planner_config.hpp"
@@ -24,6 +26,8 @@ struct DaemonConfig {
   DdsConfig dds;
   rt::ThreadTable rt;
   RecordingConfig recording;
+  ApiConfig api;
+  SimulationConfig simulation;
 };
 
 // Loads and validates a configuration file. The error names the file, line, column and key path.

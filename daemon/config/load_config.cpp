@@ -32,7 +32,10 @@ Result<DaemonConfig> parse_config(const std::string& yaml_text, const std::strin
     read_section(root, "dds", out.dds, config::read_dds);
     read_section(root, "rt", out.rt, config::read_rt);
     read_section(root, "recording", out.recording, config::read_recording);
+    read_section(root, "api", out.api, config::read_api);
+    read_section(root, "simulation", out.simulation, config::read_simulation);
     root.finish();
+    config::resolve_camera_topic(out.platform, out.camera);
     return out;
   } catch (const YAML::Exception& e) {
     // yaml-cpp's own message repeats the position; keep only its description.

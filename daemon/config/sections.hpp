@@ -9,11 +9,16 @@ namespace robostral::config {
 
 void read_platform(ConfigNode& node, PlatformConfig& out);
 void read_camera(ConfigNode& node, CameraConfig& out);
+// After both sections are read: source ros2 without camera.topic takes the platform's camera topic
+// (galaxea_r1: platform.galaxea_r1.head_camera_topic), and message auto becomes compressed or raw.
+void resolve_camera_topic(const PlatformConfig& platform, CameraConfig& camera);
 void read_planner(ConfigNode& node, PlannerConfig& out);
 void read_policy(ConfigNode& node, PolicyConfig& out);
 void read_controller(ConfigNode& node, ControllerConfig& out);
 void read_dds(ConfigNode& node, DdsConfig& out);
 void read_rt(ConfigNode& node, rt::ThreadTable& out);
 void read_recording(ConfigNode& node, RecordingConfig& out);
+void read_api(ConfigNode& node, ApiConfig& out);
+void read_simulation(ConfigNode& node, SimulationConfig& out);
 
 }  // namespace robostral::config

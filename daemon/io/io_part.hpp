@@ -5,8 +5,11 @@
 
 #include <dds/dds.h>
 
+#include <functional>
+#include <string>
 #include <vector>
 
+#include "core/status.hpp"
 #include "core/time.hpp"
 
 namespace robostral {
@@ -21,5 +24,9 @@ class IoPart {
   // DDS readers whose samples should wake the io thread at once (commands), if any.
   virtual std::vector<dds_entity_t> readers() const { return {}; }
 };
+
+// Where an instruction from the API (or the command line) goes: the runtime, or in simulation the
+// simulator, which first moves the robot to the episode's start.
+using InstructionSink = std::function<Status(const std::string&)>;
 
 }  // namespace robostral

@@ -8,12 +8,18 @@
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/io/io_part.hpp"
 #include "daemon/runtime/runtime.hpp"
+#include "daemon/sim/sim_world.hpp"
 #include "drivers/dds/dds_participant.hpp"
 
 namespace robostral {
 
-// participant is null when the daemon runs without DDS.
-Result<std::vector<std::unique_ptr<IoPart>>> make_io_parts(const DaemonConfig& config, Runtime& runtime,
-                                                           dds::Participant* participant);
+struct IoParts {
+  std::vector<std::unique_ptr<IoPart>> parts;
+  InstructionSink instruct;  // for the API and robostral-navd --instruct
+};
+
+// participant is null when the daemon runs without DDS, world unless it runs in simulation.
+Result<IoParts> make_io_parts(const DaemonConfig& config, Runtime& runtime, dds::Participant* participant,
+                              sim::SimWorld* world);
 
 }  // namespace robostral

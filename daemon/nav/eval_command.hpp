@@ -1,7 +1,8 @@
 // `robostral-nav eval`: the paper's evaluation in simulation. Episodes from a file or sampled with
 // a seed; `teleport` moves the agent along the path finder's route to each predicted waypoint (the
 // paper's protocol), `full` runs the whole runtime on the simulated robot in simulated time. Prints a
-// summary table and writes one JSON line per episode.
+// summary table and writes the report of daemon/sim/episode_report.hpp into --out: one JSON line and
+// one top-down map PNG per episode and mode, the summary plot and the table.
 #pragma once
 
 #include <string>
@@ -17,6 +18,7 @@ struct EvalOptions {
   std::string out_dir = "eval-out";
   double vlm_latency_s = 1.5;
   double time_limit_s = 180.0;
+  std::string record_dir;  // full mode: record each episode (MCAP) into this folder
 };
 
 int run_eval(const EvalOptions& options);

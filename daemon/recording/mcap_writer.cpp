@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "daemon/recording/crc32.hpp"
+
 namespace robostral::recording {
 namespace {
 
@@ -40,6 +42,7 @@ Result<McapWriter> McapWriter::open(const std::string& path) {
     return Status(StatusCode::kIoError, path + ": cannot write recording: " + std::strerror(errno));
   }
   writer.bytes_ = sizeof(kMagic);
+  writer.crc_ = crc32_update(0, kMagic, sizeof(kMagic));
   std::vector<std::uint8_t> header;
   put_string(header, "ros2");
   put_string(header, "robostral-navd");
@@ -51,6 +54,7 @@ McapWriter::McapWriter(McapWriter&& other) noexcept
     : file_(other.file_),
       path_(std::move(other.path_)),
       bytes_(other.bytes_),
+      crc_(other.crc_),
       schema_names_(std::move(other.schema_names_)),
       sequence_(std::move(other.sequence_)) {
   other.file_ = nullptr;
@@ -62,6 +66,7 @@ McapWriter& McapWriter::operator=(McapWriter&& other) noexcept {
     file_ = other.file_;
     path_ = std::move(other.path_);
     bytes_ = other.bytes_;
+    crc_ = other.crc_;
     schema_names_ = std::move(other.schema_names_);
     sequence_ = std::move(other.sequence_);
     other.file_ = nullptr;
@@ -84,6 +89,8 @@ Status McapWriter::write_record(std::uint8_t opcode, const std::vector<std::uint
     return Status(StatusCode::kIoError, path_ + ": write failed: " + std::strerror(errno));
   }
   bytes_ += sizeof(prefix) + body.size();
+  crc_ = crc32_update(crc_, prefix, sizeof(prefix));
+  crc_ = crc32_update(crc_, body.data(), body.size());
   return Status::ok();
 }
 
@@ -131,7 +138,7 @@ Status McapWriter::write(std::uint16_t channel, std::uint64_t log_time_ns,
 Status McapWriter::close() {
   if (file_ == nullptr) return Status::ok();
   std::vector<std::uint8_t> data_end;
-  put(data_end, std::uint32_t{0});  // no data section CRC
+  put(data_end, crc_);  // of the magic, header and data records before it
   Status status = write_record(kDataEnd, data_end);
   std::vector<std::uint8_t> footer;
   put(footer, std::uint64_t{0});  // no summary section

@@ -1,7 +1,7 @@
 // A minimal MCAP writer (https://mcap.dev/spec): magic, header, schema, channel and message
-// records, data end, footer, magic. Unchunked and without a summary section, which readers accept
-// by reading the file linearly; each record is complete when written, so a file cut short by a
-// crash loses at most its last record and footer.
+// records, data end (with the data section's CRC-32), footer, magic. Unchunked and without a
+// summary section, which readers accept by reading the file linearly; each record is complete when
+// written, so a file cut short by a crash loses at most its last record and footer.
 #pragma once
 
 #include <cstdint>
@@ -42,6 +42,7 @@ class McapWriter {
   std::FILE* file_ = nullptr;
   std::string path_;
   std::uint64_t bytes_ = 0;
+  std::uint32_t crc_ = 0;                  // of every byte from the file's start up to the data end record
   std::vector<std::string> schema_names_;  // index + 1 is the schema id
   std::vector<std::uint32_t> sequence_;    // per channel, index + 1 is the channel id
   std::vector<std::uint8_t> scratch_;

@@ -89,6 +89,14 @@ const MessageSchema& twist_schema() {
   return schema;
 }
 
+const MessageSchema& twist_stamped_schema() {
+  static const MessageSchema schema{
+      "geometry_msgs/msg/TwistStamped",
+      "std_msgs/Header header\nTwist twist\n" ROS2_HEADER ROS2_SEPARATOR
+      "MSG: geometry_msgs/Twist\nVector3 linear\nVector3 angular\n" ROS2_VECTOR3};
+  return schema;
+}
+
 const MessageSchema& pose_stamped_schema() {
   static const MessageSchema schema{"geometry_msgs/msg/PoseStamped",
                                     "std_msgs/Header header\nPose pose\n" ROS2_HEADER ROS2_POSE};
@@ -147,6 +155,14 @@ std::vector<std::uint8_t> encode_path(RosTime stamp, std::string_view frame_id,
 
 std::vector<std::uint8_t> encode_twist(const Twist2& twist) {
   CdrWriter w;
+  write_twist(w, twist);
+  return w.take();
+}
+
+std::vector<std::uint8_t> encode_twist_stamped(RosTime stamp, std::string_view frame_id,
+                                               const Twist2& twist) {
+  CdrWriter w;
+  write_header(w, stamp, frame_id);
   write_twist(w, twist);
   return w.take();
 }

@@ -37,6 +37,7 @@ const MessageSchema& compressed_image_schema();
 const MessageSchema& odometry_schema();
 const MessageSchema& path_schema();
 const MessageSchema& twist_schema();
+const MessageSchema& twist_stamped_schema();
 const MessageSchema& pose_stamped_schema();
 const MessageSchema& diagnostic_array_schema();
 
@@ -48,6 +49,7 @@ std::vector<std::uint8_t> encode_odometry(RosTime stamp, std::string_view frame_
                                           std::string_view child_frame_id, const BaseState& state);
 std::vector<std::uint8_t> encode_path(RosTime stamp, std::string_view frame_id, std::span<const Pose2> poses);
 std::vector<std::uint8_t> encode_twist(const Twist2& twist);
+std::vector<std::uint8_t> encode_twist_stamped(RosTime stamp, std::string_view frame_id, const Twist2& twist);
 std::vector<std::uint8_t> encode_pose_stamped(RosTime stamp, std::string_view frame_id, const Pose2& pose);
 std::vector<std::uint8_t> encode_diagnostic_array(RosTime stamp, std::span<const DiagnosticEntry> entries);
 

@@ -100,8 +100,16 @@ void Runtime::release() {
   mailboxes_.safety.write(safety_);
 }
 
+void Runtime::teleop(const Twist2& twist) {
+  ++teleop_.seq;
+  teleop_.twist = twist;
+  mailboxes_.teleop.write(teleop_);
+}
+
 void Runtime::camera_step(Timestamp now) {
-  if (camera_loop_) camera_loop_->step(now);
+  if (!camera_loop_) return;
+  camera_loop_->step(now);
+  io_camera_counters_.write(camera_loop_->counters());
 }
 
 void Runtime::planner_step(Timestamp now) {
@@ -143,6 +151,7 @@ void Runtime::forward_waypoints() {
 void Runtime::policy_step(Timestamp now) {
   const std::uint64_t published = policy_loop_.counters().published;
   policy_loop_.step(now);
+  io_policy_counters_.write(policy_loop_.counters());
   if (policy_loop_.counters().published != published) {
     io_plans_.write(PlannedChunk{policy_loop_.last_chunk(), policy_loop_.last_chunk_origin()});
   }
@@ -199,6 +208,8 @@ void Runtime::io_step(Timestamp /*now*/) {
   if (io_waypoints_.read(waypoint)) snapshot_.waypoint = waypoint;
   PlannedChunk plan;
   if (io_plans_.read(plan)) snapshot_.plan = plan;
+  io_policy_counters_.read(snapshot_.policy);
+  io_camera_counters_.read(snapshot_.camera);
   const std::uint64_t stops = episodes_stopped_.load(std::memory_order_acquire);
   if (stops != stops_seen_) {
     stops_seen_ = stops;

@@ -62,6 +62,9 @@ struct RuntimeSnapshot {
   std::optional<Waypoint> waypoint;     // the newest accepted waypoint
   std::optional<PlannedChunk> plan;     // the newest chunk (plan->chunk.seq tells a new one)
   std::uint64_t episodes_finished = 0;  // ended by the VLM's STOP
+  // For diagnostics: the policy's and camera's counters as their threads last published them.
+  PolicyLoopCounters policy;
+  CameraCounters camera;
 };
 
 class Runtime {
@@ -89,6 +92,9 @@ class Runtime {
   void cancel();                             // ends the episode and brings the robot to rest
   void estop();                              // zero command on the next control tick, latched
   void release();                            // clears the e-stop (or a recovered fault)
+  // Manual driving: overrides the plan while calls keep coming (controller.teleop_timeout_s), through
+  // the limits and the safety supervisor; ignored in e-stop and fault.
+  void teleop(const Twist2& twist);
 
   // Called on the io thread for every control telemetry record io_step drains (every tick, every
   // transition); register before the io thread starts.
@@ -128,6 +134,10 @@ class Runtime {
   rt::TripleBuffer<Waypoint> policy_waypoints_;  // planner thread → policy
   rt::TripleBuffer<Waypoint> io_waypoints_;      // planner thread → io
   rt::TripleBuffer<PlannedChunk> io_plans_;      // policy thread → io
+
+  // For diagnostics: policy thread → io, camera thread → io.
+  rt::TripleBuffer<PolicyLoopCounters> io_policy_counters_;
+  rt::TripleBuffer<CameraCounters> io_camera_counters_;
   std::unique_ptr<CameraLoop> camera_loop_;
   planner::Planner planner_;
   PolicyLoop policy_loop_;
@@ -143,6 +153,7 @@ class Runtime {
   std::atomic<std::uint64_t> episodes_stopped_{0};   // STOP answers seen (planner → io)
   // io thread state.
   SafetyCommand safety_;
+  TeleopCommand teleop_;
   RuntimeSnapshot snapshot_;
   std::vector<TelemetryObserver> telemetry_observers_;
   std::uint64_t stops_seen_ = 0;

@@ -66,6 +66,7 @@ Timestamp SimScheduler::run_until(Timestamp until, const std::function<bool()>& 
     }
     if (t == next_io_) {
       runtime_.io_step(t);
+      if (after_io_) after_io_(t);
       next_io_ += config_.io_period;
       if (done && done()) return t;
     }

@@ -29,6 +29,9 @@ class SimScheduler {
 
   // Called with the simulated time before each control step: the simulator advances the world.
   void set_before_control(std::function<void(Timestamp)> hook) { before_control_ = std::move(hook); }
+  // Called with the simulated time after each io step: the io thread's parts (the DDS API) run here,
+  // as DaemonIo runs them after Runtime::io_step.
+  void set_after_io(std::function<void(Timestamp)> hook) { after_io_ = std::move(hook); }
 
  private:
   void planner_tick(Timestamp now);
@@ -37,6 +40,7 @@ class SimScheduler {
   ManualClock& clock_;
   SimSchedulerConfig config_;
   std::function<void(Timestamp)> before_control_;
+  std::function<void(Timestamp)> after_io_;
   Duration control_period_;
   Duration policy_period_;
   Duration camera_period_;

@@ -1,10 +1,11 @@
 #include "daemon/sim/episode_runner.hpp"
 
-#include <map>
-#include <mutex>
+#include <algorithm>
 
+#include "daemon/recording/recording_part.hpp"
 #include "daemon/runtime/make_runtime_policy.hpp"
 #include "daemon/runtime/runtime.hpp"
+#include "daemon/sim/capture_log.hpp"
 #include "planner/vlm_client.hpp"
 #include "platforms/sim/expert/expert_labeller.hpp"
 #include "platforms/sim/render/scene_renderer.hpp"
@@ -17,30 +18,6 @@
 
 namespace robostral::sim {
 namespace {
-
-Result<Scene> scene_of(const Episode& episode) {
-  const bool is_file = episode.scene.find('/') != std::string::npos || episode.scene.ends_with(".yaml");
-  return is_file ? load_scene(episode.scene) : load_shipped_scene(episode.scene);
-}
-
-// The true pose at each rendered frame's capture, for the expert server (another thread).
-class CaptureLog {
- public:
-  void record(Timestamp t, const Pose2& pose) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    poses_[t] = pose;
-  }
-  std::optional<Pose2> at(Timestamp t) const {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = poses_.find(t);
-    if (it == poses_.end()) return std::nullopt;
-    return it->second;
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::map<Timestamp, Pose2> poses_;
-};
 
 // The episode's configuration: the robot of the episode on the configured kinematics.
 DaemonConfig episode_config(const Episode& episode, DaemonConfig config) {
@@ -60,7 +37,7 @@ DaemonConfig episode_config(const Episode& episode, DaemonConfig config) {
 }  // namespace
 
 Result<EpisodeResult> run_episode_full(const Episode& episode, const EpisodeRunOptions& options) {
-  Result<Scene> scene = scene_of(episode);
+  Result<Scene> scene = load_named_scene(episode.scene);
   if (!scene) return scene.status();
   const double radius = episode.robot.radius_m;
   const PathFinder finder(OccupancyGrid::build(*scene, radius));
@@ -70,6 +47,9 @@ Result<EpisodeResult> run_episode_full(const Episode& episode, const EpisodeRunO
   ExpertConfig expert_config;
   expert_config.reach_radius_fraction = options.reach_radius_fraction;
   expert_config.max_displacement_m = options.max_displacement_m;
+  // Contact handling, and no point beyond what the planner's validation accepts.
+  expert_config = closed_loop_expert_config(
+      expert_config, std::min(options.config.planner.max_abs_dx_m, options.config.planner.max_abs_dy_m));
   const ExpertLabeller labeller(*scene, finder, expert_config);
   const CollisionWorld walls(*scene);
   DaemonConfig config = episode_config(episode, options.config);
@@ -128,6 +108,12 @@ Result<EpisodeResult> run_episode_full(const Episode& episode, const EpisodeRunO
     }
   });
 
+  std::unique_ptr<recording::RecordingPart> recorder;
+  if (options.recording.enabled) {
+    recorder = std::make_unique<recording::RecordingPart>(runtime, options.recording, options.recording_name);
+    scheduler.set_after_io([&recorder](Timestamp now) { recorder->step(now); });
+  }
+
   const Timestamp start = clock.now();
   if (Status s = runtime.start(start); !s) return s;
   if (Status s = runtime.instruct(episode.instruction); !s) return s;
@@ -144,6 +130,13 @@ Result<EpisodeResult> run_episode_full(const Episode& episode, const EpisodeRunO
   result.vlm_calls = runtime.planner().counters().calls;
   result.collisions = robot.contacts();
   (void)runtime.stop(clock.now());
+  if (recorder) {
+    runtime.io_step(clock.now());
+    recorder->stop(clock.now());
+    result.recording_files.assign(recorder->recorder().files().begin(), recorder->recorder().files().end());
+    result.recorded_counts = recorder->written_per_topic();
+    result.recording_errors = recorder->counters().write_errors;
+  }
   result.trajectory.emplace_back(robot.true_pose().x, robot.true_pose().y);
 
   Result<EpisodeMetrics> metrics = episode_metrics(finder, result.trajectory, episode.goal,

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ struct EpisodeRunOptions {
   double max_displacement_m = 2.0;  // and, with nothing in view, never farther than this in one answer
   double reach_radius_fraction =
       1.2;  // the expert points only where a disc this much wider than the robot drives straight
+  RecordingConfig recording;  // enabled: the run is recorded (the recorder steps after each io step)
+  std::string recording_name = "episode";
 };
 
 struct EpisodeResult {
@@ -37,6 +40,10 @@ struct EpisodeResult {
   std::uint64_t vlm_calls = 0;
   std::uint64_t collisions = 0;
   double time_s = 0.0;  // simulated
+
+  std::vector<std::string> recording_files;              // with options.recording.enabled
+  std::map<std::string, std::uint64_t> recorded_counts;  // messages the recorder wrote, per topic
+  std::uint64_t recording_errors = 0;
 };
 
 Result<EpisodeResult> run_episode_full(const Episode& episode, const EpisodeRunOptions& options);

@@ -197,8 +197,19 @@ Result<std::string> ExpertServer::answer(Timestamp capture_time, cv::Size sent, 
   return Status(StatusCode::kInternal, "unknown output format");
 }
 
+void ExpertServer::set_faults(const ExpertFaults& faults) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  faults_ = faults;
+}
+
+ExpertFaults ExpertServer::faults() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return faults_;
+}
+
 std::string ExpertServer::handle(const std::string& body, int& http_status) {
-  if (faults_.latency_s > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(faults_.latency_s));
+  const double latency_s = faults().latency_s;
+  if (latency_s > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(latency_s));
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     ++counters_.requests;

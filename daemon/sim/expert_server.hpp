@@ -64,6 +64,9 @@ class ExpertServer {
   // The episode: the goal (scene frame) and the robot's camera.
   void set_episode(const Eigen::Vector2d& goal, const CameraModel& camera);
   ExpertCounters counters() const;
+  // Faults can change while the server runs (the daemon's fault injection).
+  void set_faults(const ExpertFaults& faults);
+  ExpertFaults faults() const;
 
   // The answer text (the model's "content") for an image captured at `capture_time` whose sent size
   // is `sent`, in the configured format; exposed for tests.

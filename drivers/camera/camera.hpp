@@ -4,9 +4,11 @@
 #pragma once
 
 #include <opencv2/core/mat.hpp>
+#include <optional>
 #include <string>
 
 #include "core/status.hpp"
+#include "core/time.hpp"
 
 namespace robostral {
 
@@ -22,6 +24,11 @@ class Camera {
   // and must never be written again). Live sources wait at most one frame period; file and folder
   // sources return at once. kUnavailable with end_of_stream() true: a file or folder has ended.
   virtual Result<cv::Mat> read() = 0;
+
+  // When the image the last successful read() returned was captured, for sources that know it
+  // better than the time read() returns (a ROS 2 topic: header stamp or arrival time). nullopt:
+  // CameraLoop stamps the image with its clock when read() returns.
+  virtual std::optional<Timestamp> last_capture_time() const { return std::nullopt; }
 
   // A file or folder has delivered its last image (and does not loop).
   virtual bool end_of_stream() const { return false; }

@@ -7,6 +7,9 @@
 
 namespace robostral {
 
+// The topic `source: ros2` subscribes when neither camera.topic nor the platform names one.
+inline constexpr const char* kDefaultRos2Topic = "/camera/image_raw/compressed";
+
 struct CameraConfig {
   std::string source = "sim";  // sim | device | file | folder | gstreamer | ros2
   std::string name = "cam0";   // prefix of the stable frame ids the planner sends ("cam0/<capture-ns>")
@@ -21,6 +24,16 @@ struct CameraConfig {
   // source: file (a video) or folder (images, taken in name order).
   std::string path;
   bool loop = false;  // file, folder: start again at the end instead of ending the stream
+  // source: ros2. A ROS 2 image topic; empty takes the platform's camera (galaxea_r1: its head
+  // camera), else kDefaultRos2Topic (daemon/config/camera_section.cpp resolves it).
+  std::string topic;
+  // compressed (sensor_msgs/CompressedImage, JPEG or PNG) | raw (sensor_msgs/Image, rgb8 or bgr8) |
+  // auto: compressed when the topic ends in "/compressed" (image_transport's naming), else raw.
+  std::string message = "auto";
+  // Stamp frames with their header stamp when it is plausible (a header no older than this at
+  // arrival: the publisher's clock is synchronised with ours); otherwise with the arrival time.
+  // 0 always stamps the arrival time.
+  double max_stamp_age_s = 0.5;
   // The same image for longer than this is a camera fault (a frozen driver); 0 disables the check.
   double frozen_timeout_s = 1.0;
   int max_read_failures = 3;      // this many failed reads in a row: the camera is lost

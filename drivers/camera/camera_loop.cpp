@@ -116,7 +116,7 @@ void CameraLoop::capture(Timestamp now) {
   backoff_ = seconds(config_.reopen_initial_s);
   Frame frame;
   frame.id = next_id_++;
-  frame.capture_time = stamp;
+  frame.capture_time = camera_.last_capture_time().value_or(stamp);
   frame.image = std::move(pixels);
   store_.push(std::move(frame));
   ++counters_.frames;

@@ -2,12 +2,28 @@
 
 #include "drivers/camera/image_folder_camera.hpp"
 #include "drivers/camera/opencv_camera.hpp"
+#include "drivers/camera/ros2_image_camera.hpp"
 
 namespace robostral {
 
 Result<std::unique_ptr<Camera>> make_camera(const CameraConfig& config) {
+  return make_camera(config, nullptr, nullptr);
+}
+
+Result<std::unique_ptr<Camera>> make_camera(const CameraConfig& config, dds::Participant* participant,
+                                            dds::IoLoop* loop) {
   std::unique_ptr<Camera> camera;
-  if (config.source == "device") {
+  if (config.source == "ros2") {
+    if (participant == nullptr || loop == nullptr) {
+      return Status(StatusCode::kInvalidArgument,
+                    "camera.source ros2 needs the DDS participant: set dds.enabled: true");
+    }
+    if (config.topic.empty())
+      return Status(StatusCode::kInvalidArgument, "camera.topic: required for source ros2");
+    Result<std::unique_ptr<Ros2ImageCamera>> ros2 = Ros2ImageCamera::create(config, *participant, *loop);
+    if (!ros2) return ros2.status();
+    camera = std::move(ros2).value();
+  } else if (config.source == "device") {
     camera = std::make_unique<OpenCvCamera>(OpenCvCamera::Kind::kDevice, config);
   } else if (config.source == "gstreamer") {
     if (config.pipeline.empty())
@@ -23,9 +39,9 @@ Result<std::unique_ptr<Camera>> make_camera(const CameraConfig& config) {
                     "camera.path: required for source folder (a folder of images)");
     camera = std::make_unique<ImageFolderCamera>(config);
   } else {
-    return Status(StatusCode::kInvalidArgument,
-                  "camera.source '" + config.source +
-                      "' is not a camera driver (its frames come from the simulator or DDS)");
+    return Status(
+        StatusCode::kInvalidArgument,
+        "camera.source '" + config.source + "' is not a camera driver (its frames come from the simulator)");
   }
   return camera;
 }

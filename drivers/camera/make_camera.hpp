@@ -9,8 +9,18 @@
 
 namespace robostral {
 
-// device, gstreamer, file and folder; `sim` and `ros2` frames come from the simulator and the DDS
-// bridge, which are not drivers, so asking for them here is an error.
+namespace dds {
+class Participant;
+class IoLoop;
+}  // namespace dds
+
+// device, gstreamer, file and folder; `sim` frames come from the simulator, which is not a driver,
+// so asking for it here is an error, and so is `ros2` (it needs the overload below).
 Result<std::unique_ptr<Camera>> make_camera(const CameraConfig& config);
+
+// Also `ros2`: a Ros2ImageCamera on the daemon's DDS participant, its take registered on the io
+// loop. Both null (DDS is off) makes `ros2` an error that says so.
+Result<std::unique_ptr<Camera>> make_camera(const CameraConfig& config, dds::Participant* participant,
+                                            dds::IoLoop* loop);
 
 }  // namespace robostral

@@ -37,4 +37,21 @@ class CanBus {
   virtual const std::string& name() const = 0;
 };
 
+// One control tick's reception, as every CAN platform does it: steps the bus, then hands each data
+// frame to on_frame(const CanFrame&), at most max_frames so a babbling bus cannot stall the tick.
+// Error frames are skipped here: the bus state they updated carries their consequence.
+template <typename OnFrame>
+Status drain(CanBus& bus, Timestamp now, OnFrame&& on_frame, int max_frames = 64) {
+  if (Status status = bus.step(now); !status) return status;
+  CanFrame frame;
+  CanErrorFrame error;
+  for (int i = 0; i < max_frames; ++i) {
+    Result<CanRx> rx = bus.receive(frame, error);
+    if (!rx.is_ok()) return rx.status();
+    if (*rx == CanRx::kNothing) break;
+    if (*rx == CanRx::kFrame) on_frame(frame);
+  }
+  return Status::ok();
+}
+
 }  // namespace robostral::can

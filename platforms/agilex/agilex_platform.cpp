@@ -88,42 +88,38 @@ agilex::MotionCommand AgilexPlatform::to_motion(const Twist2& body) const {
   return motion;
 }
 
+void AgilexPlatform::take(const can::CanFrame& frame) {
+  agilex::Message message;
+  if (agilex::decode(frame, message) != agilex::DecodeError::kNone) {
+    ++stats_.rejected_frames;
+    return;
+  }
+  switch (message.kind) {
+    case agilex::MessageKind::kSystemState:
+      ++stats_.system_frames;
+      system_ = message.system;
+      last_system_ = frame.stamp;
+      last_rx_ = frame.stamp;
+      break;
+    case agilex::MessageKind::kMotionState:
+      ++stats_.motion_frames;
+      measured_ = {message.motion.linear_mps, message.motion.lateral_mps, message.motion.angular_rad_s};
+      last_rx_ = frame.stamp;
+      break;
+    case agilex::MessageKind::kMotor: ++stats_.motor_frames; break;
+    case agilex::MessageKind::kOdometry: ++stats_.odometry_frames; break;
+    case agilex::MessageKind::kNone: break;
+  }
+}
+
 Status AgilexPlatform::read(Timestamp now, PlatformFeedback& feedback) {
   if (bus_ == nullptr) return {StatusCode::kUnavailable, "AgileX: CAN bus not open"};
   if (activation_pending_) {
     activation_pending_ = false;
     active_since_ = now;
   }
-  if (Status status = bus_->step(now); !status) return status;
-  can::CanFrame frame;
-  can::CanErrorFrame error;
-  for (int i = 0; i < 64; ++i) {
-    auto rx = bus_->receive(frame, error);
-    if (!rx.is_ok()) return rx.status();
-    if (*rx == can::CanRx::kNothing) break;
-    if (*rx == can::CanRx::kError) continue;
-    agilex::Message message;
-    if (agilex::decode(frame, message) != agilex::DecodeError::kNone) {
-      ++stats_.rejected_frames;
-      continue;
-    }
-    switch (message.kind) {
-      case agilex::MessageKind::kSystemState:
-        ++stats_.system_frames;
-        system_ = message.system;
-        last_system_ = frame.stamp;
-        last_rx_ = frame.stamp;
-        break;
-      case agilex::MessageKind::kMotionState:
-        ++stats_.motion_frames;
-        measured_ = {message.motion.linear_mps, message.motion.lateral_mps, message.motion.angular_rad_s};
-        last_rx_ = frame.stamp;
-        break;
-      case agilex::MessageKind::kMotor: ++stats_.motor_frames; break;
-      case agilex::MessageKind::kOdometry: ++stats_.odometry_frames; break;
-      case agilex::MessageKind::kNone: break;
-    }
-  }
+  const Status received = can::drain(*bus_, now, [this](const can::CanFrame& frame) { take(frame); });
+  if (!received) return received;
   if (bus_->state().bus_off) {
     return {StatusCode::kIoError, "AgileX: CAN bus " + bus_->name() +
                                       " is bus-off; check wiring and bitrate (" +

@@ -44,6 +44,8 @@ class AgilexPlatform final : public Platform {
   const agilex::SystemState& system_state() const { return system_; }
 
  private:
+  // Decodes one received data frame into the platform's state (the control thread's read).
+  void take(const can::CanFrame& frame);
   Status send(const can::CanFrame& frame);
   agilex::MotionCommand to_motion(const Twist2& body) const;
 

@@ -124,43 +124,39 @@ Status OdriveDiffPlatform::check_axes(Timestamp now) const {
   return Status::ok();
 }
 
+void OdriveDiffPlatform::take(const can::CanFrame& frame) {
+  Axis* axis = nullptr;
+  for (Axis& candidate : axes_) {
+    if (odrive::node_of(frame.id) == candidate.node) axis = &candidate;
+  }
+  if (axis == nullptr) {
+    ++stats_.foreign_frames;
+    return;
+  }
+  odrive::Message message;
+  if (odrive::decode(frame, message) != odrive::DecodeError::kNone) {
+    ++stats_.rejected_frames;
+    return;
+  }
+  if (message.kind == odrive::MessageKind::kHeartbeat) {
+    ++stats_.heartbeats;
+    axis->heartbeat = message.heartbeat;
+    axis->last_heartbeat = frame.stamp;
+  } else if (message.kind == odrive::MessageKind::kEncoderEstimates) {
+    ++stats_.encoder_frames;
+    axis->velocity_turns_s = message.encoder.velocity_turns_s;
+    axis->last_encoder = frame.stamp;
+  }
+}
+
 Status OdriveDiffPlatform::read(Timestamp now, PlatformFeedback& feedback) {
   if (bus_ == nullptr) return {StatusCode::kUnavailable, "ODrive: CAN bus not open"};
   if (activation_pending_) {
     activation_pending_ = false;
     active_since_ = now;
   }
-  if (Status status = bus_->step(now); !status) return status;
-  can::CanFrame frame;
-  can::CanErrorFrame error;
-  for (int i = 0; i < 64; ++i) {  // bounded per tick
-    auto rx = bus_->receive(frame, error);
-    if (!rx.is_ok()) return rx.status();
-    if (*rx == can::CanRx::kNothing) break;
-    if (*rx == can::CanRx::kError) continue;  // state() carries the consequence
-    Axis* axis = nullptr;
-    for (Axis& candidate : axes_) {
-      if (odrive::node_of(frame.id) == candidate.node) axis = &candidate;
-    }
-    if (axis == nullptr) {
-      ++stats_.foreign_frames;
-      continue;
-    }
-    odrive::Message message;
-    if (odrive::decode(frame, message) != odrive::DecodeError::kNone) {
-      ++stats_.rejected_frames;
-      continue;
-    }
-    if (message.kind == odrive::MessageKind::kHeartbeat) {
-      ++stats_.heartbeats;
-      axis->heartbeat = message.heartbeat;
-      axis->last_heartbeat = frame.stamp;
-    } else if (message.kind == odrive::MessageKind::kEncoderEstimates) {
-      ++stats_.encoder_frames;
-      axis->velocity_turns_s = message.encoder.velocity_turns_s;
-      axis->last_encoder = frame.stamp;
-    }
-  }
+  const Status received = can::drain(*bus_, now, [this](const can::CanFrame& frame) { take(frame); });
+  if (!received) return received;
   if (bus_->state().bus_off) {
     return {StatusCode::kIoError, "ODrive: CAN bus " + bus_->name() +
                                       " is bus-off; check wiring, termination and bitrate (" +

@@ -45,6 +45,8 @@ class OdriveDiffPlatform final : public Platform {
   const OdriveDiffStats& stats() const { return stats_; }
 
  private:
+  // Decodes one received data frame into the platform's state (the control thread's read).
+  void take(const can::CanFrame& frame);
   struct Axis {
     std::uint8_t node = 0;
     double sign = 1.0;

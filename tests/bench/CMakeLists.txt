@@ -21,3 +21,10 @@ robostral_benchmark(NAME bench_planner SOURCES bench_planner.cpp LIBS robostral_
 # controllers/: compute time of one control tick per kinematics, p50/p99 as a fraction of the
 # 10 ms period (docs/benchmarks.md, section controllers).
 robostral_benchmark(NAME bench_controllers SOURCES bench_controllers.cpp LIBS robostral_controllers)
+# drivers/camera: the ROS 2 camera's io-thread copy against its camera-thread decode, 640x480
+# (docs/benchmarks.md, section ros2 camera).
+robostral_benchmark(NAME bench_ros2_camera SOURCES bench_ros2_camera.cpp
+                    LIBS robostral_drivers_camera OpenCV::imgcodecs OpenCV::imgproc)
+# daemon/recording: the io thread's cost per control tick recorded and per camera frame encoded
+# (docs/benchmarks.md, section recording).
+robostral_benchmark(NAME bench_recording SOURCES bench_recording.cpp LIBS robostral_recording OpenCV::imgcodecs)

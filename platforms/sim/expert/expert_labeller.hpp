@@ -6,7 +6,8 @@
 //     occluded: its pixel (u, v), its (dx, dy) in the base frame and the path's heading there as
 //     Δθ (the heading change on arrival, relative to the current frame);
 //   * when no path point is visible: a displacement (dx, dy, Δθ) along the path, to the farthest
-//     path point within max_displacement_m that can be driven to in a straight line.
+//     path point within max_displacement_m that can be driven to in a straight line;
+//   * when the robot touches an obstacle: a short displacement away from it (see ExpertConfig).
 // Serving it over the OpenAI-compatible API is a separate layer.
 #pragma once
 
@@ -19,6 +20,7 @@
 #include "core/time.hpp"
 #include "core/waypoint.hpp"
 #include "platforms/sim/expert/visibility.hpp"
+#include "platforms/sim/world/collision.hpp"
 #include "platforms/sim/world/path_finder.hpp"
 #include "platforms/sim/world/scene.hpp"
 
@@ -35,9 +37,23 @@ struct ExpertConfig {
   // disc of this fraction of the robot's radius, because a chord from a point on the path around
   // a corner to a point past it cuts inside the path's arc by up to ~0.3 radii; the simulator's
   // collisions and the 10 Hz policy absorb such a graze.
+  // A robot closer to an obstacle than that disc (it drove along a wall, or starts next to one) is
+  // checked with a disc of its own clearance instead, so it is never left without a label.
   bool require_straight_reach = true;
   double reach_radius_fraction = 0.65;
+  // A robot touching an obstacle can only drive away from it (the simulator stops any motion into
+  // or along a surface): then, and when no straight drive along the path is left, the answer is a
+  // displacement of this length nearly straight away from the surface, as a VLM would say "step
+  // back". 0: off (the teleport protocol moves the agent along the path finder's routes and never
+  // gets stuck).
+  double contact_gap_m = 0.0;
+  double unstick_m = 0.3;
 };
+
+// The labeller as a runtime in closed loop needs it (the evaluator's full mode, the daemon's
+// simulation): contact handling on, and points no farther than the planner's validation accepts
+// (`planner_max_abs_m`: the smaller of its |dx| and |dy| bounds), so no answer is rejected.
+ExpertConfig closed_loop_expert_config(ExpertConfig config, double planner_max_abs_m);
 
 struct ExpertLabel {
   WaypointMode mode = WaypointMode::kStop;
@@ -71,6 +87,7 @@ class ExpertLabeller {
   const PathFinder& finder_;
   ExpertConfig config_;
   VisibilityChecker visibility_;
+  CollisionWorld walls_;
 };
 
 }  // namespace robostral::sim

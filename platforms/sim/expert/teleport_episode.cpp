@@ -40,6 +40,7 @@ Result<TeleportOutcome> run_teleport_episode(const Scene& scene, const Episode& 
       ++out.displacement_answers;
     }
     const Eigen::Vector2d target = pose.transform(in_base);
+    out.waypoints.push_back(target);
     const Result<GeodesicPath> route = finder.shortest_path(pose.translation(), target);
     if (route) {
       for (std::size_t i = 1; i < route->points.size(); ++i) out.trajectory.push_back(route->points[i]);

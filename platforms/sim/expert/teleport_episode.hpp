@@ -26,6 +26,7 @@ struct TeleportOptions {
 
 struct TeleportOutcome {
   std::vector<Eigen::Vector2d> trajectory;  // start, every route point driven, the final position
+  std::vector<Eigen::Vector2d> waypoints;   // each answer's target, scene frame
   Pose2 final_pose;
   bool stopped = false;
   int calls = 0;

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/camera_model.hpp"
@@ -32,8 +33,8 @@ class SimCamera final : public Camera {
   bool paced() const override { return true; }
   std::string describe() const override;
 
-  // The capture time and pose of the newest frame (for tests and the expert's bookkeeping).
-  Timestamp last_capture_time() const { return last_time_; }
+  // The capture time (the clock's now at the render) and pose of the newest frame.
+  std::optional<Timestamp> last_capture_time() const override { return last_time_; }
   const Pose2& last_pose() const { return last_pose_; }
   std::uint64_t frames() const { return frames_; }
 

@@ -288,4 +288,9 @@ Result<Scene> load_shipped_scene(const std::string& name) {
   return load_scene(shipped_scene_dir() + "/" + name + ".yaml");
 }
 
+Result<Scene> load_named_scene(const std::string& name) {
+  const bool is_file = name.find('/') != std::string::npos || name.ends_with(".yaml");
+  return is_file ? load_scene(name) : load_shipped_scene(name);
+}
+
 }  // namespace robostral::sim

@@ -33,5 +33,8 @@ Result<Scene> parse_scene(const std::string& yaml_text, const std::string& sourc
 std::string shipped_scene_dir();
 // A shipped scene by name: "apartment", "office_corridor", "connected_rooms".
 Result<Scene> load_shipped_scene(const std::string& name);
+// What episodes and configurations name: a scene file's path (with a '/' or ending in .yaml), else a
+// shipped scene's name.
+Result<Scene> load_named_scene(const std::string& name);
 
 }  // namespace robostral::sim

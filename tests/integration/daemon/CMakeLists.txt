@@ -27,3 +27,25 @@ robostral_test(NAME expert_server_test SOURCES sim/expert_server_test.cpp
                LIBS robostral_sim_harness nlohmann_json::nlohmann_json LABEL integration)
 robostral_test(NAME episode_full_test SOURCES sim/episode_full_test.cpp LIBS robostral_sim_harness
                LABEL integration TIMEOUT 300)
+robostral_test(NAME episode_report_test SOURCES sim/episode_report_test.cpp
+               LIBS robostral_sim_harness nlohmann_json::nlohmann_json OpenCV::imgcodecs LABEL integration TIMEOUT 300)
+
+# A recorded simulated episode: read back by Foxglove's reader, replayed, tampered with, and
+# recorded into a directory that cannot be written.
+robostral_test(NAME recorded_episode_test SOURCES recording/recorded_episode_test.cpp
+               LIBS robostral_sim_harness robostral_replay nlohmann_json::nlohmann_json
+               LABEL integration TIMEOUT 600 FIXTURES mcap_reader)
+target_compile_definitions(recorded_episode_test PRIVATE ROBOSTRAL_MCAP_READER="${mcap_reader_dir}/read_mcap.mjs"
+                                                         ROBOSTRAL_NAV="$<TARGET_FILE:robostral-nav>")
+add_dependencies(recorded_episode_test robostral-nav)
+include(api/api.cmake)
+
+# robostral-navd in simulation: an episode end to end, and the watchdog during a control stall.
+robostral_test(NAME navd_sim_test SOURCES navd_sim_test.cpp
+               LIBS robostral_platforms_sim_world robostral_drivers_dds nlohmann_json::nlohmann_json
+               LABEL integration TIMEOUT 400)
+target_compile_definitions(navd_sim_test PRIVATE ROBOSTRAL_NAVD="$<TARGET_FILE:robostral-navd>"
+                                                 ROBOSTRAL_NAV="$<TARGET_FILE:robostral-nav>")
+add_dependencies(navd_sim_test robostral-navd robostral-nav)
+robostral_test(NAME episode_fidelity_test SOURCES sim/episode_fidelity_test.cpp LIBS robostral_sim_harness
+               LABEL integration TIMEOUT 600)

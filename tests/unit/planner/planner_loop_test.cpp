@@ -211,5 +211,59 @@ TEST_F(PlannerLoop, EndingTheEpisodeStopsCalling) {
   EXPECT_EQ(transport.calls(), 1u);
 }
 
+TEST_F(PlannerLoop, TheExchangeLogKeepsEachCallWithItsImagesAsFrameIds) {
+  transport.replies.push_back(
+      completion(R"({"action":"point","u":0.25,"v":0.5,"dtheta":0.1,"dx":1.5,"dy":0.2})"));
+  transport.replies.push_back(completion("I think you should go left"));
+  transport.replies.push_back(Status(StatusCode::kTimeout, "no answer within 10 s"));
+  auto planner = make();
+  planner->enable_exchange_log();
+  planner->start_episode("go to the door", 0);
+  for (std::uint64_t id = 1; id <= 3; ++id) {
+    frames.push(test_frame(id));
+    const Timestamp sent = seconds(2.0 * static_cast<double>(id));
+    planner->step(sent);
+    settle(*planner, sent + millis(300));
+  }
+  std::vector<VlmExchange> log;
+  planner->take_exchanges(log);
+  ASSERT_EQ(log.size(), 3u);
+  EXPECT_EQ(log[0].outcome, ExchangeOutcome::kWaypoint);
+  ASSERT_TRUE(log[0].waypoint);
+  EXPECT_DOUBLE_EQ(log[0].waypoint->dx_m, 1.5);
+  EXPECT_EQ(log[0].frame_id, 1u);
+  EXPECT_EQ(log[0].sent_time, seconds(2.0));
+  EXPECT_EQ(log[0].answered_time, seconds(2.0) + millis(300));
+  EXPECT_EQ(log[1].outcome, ExchangeOutcome::kRejected);
+  EXPECT_EQ(log[1].reason, "unparsable");
+  EXPECT_EQ(log[2].outcome, ExchangeOutcome::kTimeout);
+  EXPECT_NE(log[2].error.find("no answer"), std::string::npos);
+  // The request as sent, with every image as its frame id instead of its base64 pixels.
+  const std::string& request = log[2].request;
+  EXPECT_NE(request.find("go to the door"), std::string::npos);
+  EXPECT_EQ(request.find("base64"), std::string::npos);
+  EXPECT_NE(request.find("frame:cam0/"), std::string::npos);
+  EXPECT_TRUE(nlohmann::json::parse(request).is_object());
+  EXPECT_LT(request.size(), transport.bodies[2].size());
+  log.clear();
+  planner->take_exchanges(log);
+  EXPECT_TRUE(log.empty());
+}
+
+TEST(VlmExchangeQueue, AFullQueueDropsTheOldestAndCountsIt) {
+  VlmExchangeQueue queue(2);
+  for (std::uint64_t id = 1; id <= 5; ++id) {
+    VlmExchange e;
+    e.frame_id = id;
+    queue.push(std::move(e));
+  }
+  std::vector<VlmExchange> out;
+  queue.take(out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].frame_id, 4u);
+  EXPECT_EQ(out[1].frame_id, 5u);
+  EXPECT_EQ(queue.dropped(), 3u);
+}
+
 }  // namespace
 }  // namespace robostral::planner

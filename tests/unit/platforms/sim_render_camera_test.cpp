@@ -27,7 +27,7 @@ TEST(SimRenderCamera, RendersAtThePoseOfCaptureTime) {
 
   const Result<cv::Mat> first = camera.read();
   ASSERT_TRUE(first) << first.status().to_string();
-  EXPECT_EQ(camera.last_capture_time(), seconds(10.0));
+  EXPECT_EQ(camera.last_capture_time(), std::optional<Timestamp>(seconds(10.0)));
   EXPECT_DOUBLE_EQ(camera.last_pose().x, 1.0);
   clock.advance(seconds(2.0));
   const Result<cv::Mat> second = camera.read();

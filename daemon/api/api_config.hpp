@@ -1,0 +1,24 @@
+// The `api` section: the daemon's DDS API (commands in, odometry, plan, waypoint, status and
+// diagnostics out) and the limits that protect it from oversize, malformed or flooding commands.
+#pragma once
+
+#include <string>
+
+namespace robostral {
+
+struct ApiConfig {
+  bool enabled = true;          // served whenever DDS is enabled (dds.enabled)
+  double odom_rate_hz = 0.0;    // /odom rate; 0 publishes on every io step (rt.io.rate_hz)
+  double status_rate_hz = 2.0;  // /robostral/status, plus one on every change
+  double diagnostics_rate_hz = 1.0;
+  int max_instruction_bytes = 1000;  // longer instructions are refused (UTF-8 is checked too)
+  // Per command topic (instruction, cancel, estop, teleop): a token bucket refilled at `rate` per
+  // second holding at most `burst`; a command finding it empty is rejected and counted.
+  double command_rate_hz = 5.0;
+  int command_burst = 5;
+  double teleop_rate_hz = 50.0;  // teleop streams faster, so it has its own rate (burst 10)
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+};
+
+}  // namespace robostral

@@ -1,0 +1,19 @@
+// The ROS 2 topic names of the daemon's DDS API, shared by the daemon and robostral-nav.
+#pragma once
+
+namespace robostral::api {
+
+// Inputs (std_msgs/String, std_msgs/Empty, std_msgs/Bool, geometry_msgs/Twist).
+inline constexpr const char* kInstructionTopic = "/robostral/instruction";
+inline constexpr const char* kCancelTopic = "/robostral/cancel";
+inline constexpr const char* kEstopTopic = "/robostral/estop";
+inline constexpr const char* kTeleopTopic = "/robostral/teleop";
+// Outputs (nav_msgs/Odometry, nav_msgs/Path, geometry_msgs/PoseStamped, std_msgs/String JSON,
+// diagnostic_msgs/DiagnosticArray).
+inline constexpr const char* kOdomTopic = "/odom";
+inline constexpr const char* kPlanTopic = "/robostral/plan";
+inline constexpr const char* kWaypointTopic = "/robostral/waypoint";
+inline constexpr const char* kStatusTopic = "/robostral/status";
+inline constexpr const char* kDiagnosticsTopic = "/diagnostics";
+
+}  // namespace robostral::api

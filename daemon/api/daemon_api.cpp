@@ -1,0 +1,266 @@
+#include "daemon/api/daemon_api.hpp"
+
+#include <algorithm>
+
+#include "daemon/api/api_topics.hpp"
+#include "daemon/api/ros_api_messages.hpp"
+#include "drivers/dds/ros_conversions.hpp"
+
+namespace robostral {
+namespace {
+
+Duration period_of(double rate_hz) {
+  return static_cast<Duration>(1e9 / rate_hz);
+}
+
+std::int64_t wall_ns(const dds::msg::Time& t) {
+  return dds::from_ros_time(t);
+}
+
+// The text of a refused instruction in the status and the log: bounded, whatever was sent.
+std::string excerpt(const std::string& text) {
+  constexpr std::size_t kMax = 200;
+  return text.size() <= kMax ? text : text.substr(0, kMax) + "...";
+}
+
+}  // namespace
+
+DaemonApi::DaemonApi(const ApiConfig& config, Runtime& runtime, InstructionSink instruct,
+                     std::string hardware_id)
+    : config_(config),
+      runtime_(runtime),
+      instruct_(std::move(instruct)),
+      hardware_id_(std::move(hardware_id)),
+      observed_(std::make_shared<Observed>()),
+      instruction_bucket_(config.command_rate_hz, config.command_burst),
+      cancel_bucket_(config.command_rate_hz, config.command_burst),
+      release_bucket_(config.command_rate_hz, config.command_burst),
+      teleop_bucket_(config.teleop_rate_hz, 10) {}
+
+Result<std::unique_ptr<DaemonApi>> DaemonApi::create(const ApiConfig& config, Runtime& runtime,
+                                                     dds::Participant& participant, InstructionSink instruct,
+                                                     std::string hardware_id) {
+  if (!instruct) instruct = [&runtime](const std::string& text) { return runtime.instruct(text); };
+  std::unique_ptr<DaemonApi> api(new DaemonApi(config, runtime, std::move(instruct), std::move(hardware_id)));
+  const auto fail = [](const Status& s) { return Status(s.code(), "DDS API: " + s.message()); };
+#define ROBOSTRAL_API_ENDPOINT(member, kind, type, topic, qos)                 \
+  {                                                                            \
+    auto created = dds::kind<dds::msg::type>::create(participant, topic, qos); \
+    if (!created) return fail(created.status());                               \
+    api->member = std::move(created).value();                                  \
+  }
+  using dds::QosProfile;
+  ROBOSTRAL_API_ENDPOINT(instruction_in_, Reader, String, api::kInstructionTopic, QosProfile::kRosDefault)
+  ROBOSTRAL_API_ENDPOINT(cancel_in_, Reader, Empty, api::kCancelTopic, QosProfile::kRosDefault)
+  ROBOSTRAL_API_ENDPOINT(estop_in_, Reader, Bool, api::kEstopTopic, QosProfile::kRosDefault)
+  ROBOSTRAL_API_ENDPOINT(teleop_in_, Reader, Twist, api::kTeleopTopic, QosProfile::kSensorData)
+  ROBOSTRAL_API_ENDPOINT(odom_out_, Writer, Odometry, api::kOdomTopic, QosProfile::kRosDefault)
+  ROBOSTRAL_API_ENDPOINT(plan_out_, Writer, Path, api::kPlanTopic, QosProfile::kRosDefault)
+  ROBOSTRAL_API_ENDPOINT(waypoint_out_, Writer, PoseStamped, api::kWaypointTopic, QosProfile::kRosDefault)
+  ROBOSTRAL_API_ENDPOINT(status_out_, Writer, String, api::kStatusTopic, QosProfile::kRosDefault)
+  ROBOSTRAL_API_ENDPOINT(diagnostics_out_, Writer, DiagnosticArray, api::kDiagnosticsTopic,
+                         QosProfile::kRosDefault)
+#undef ROBOSTRAL_API_ENDPOINT
+  std::shared_ptr<Observed> observed = api->observed_;
+  runtime.add_telemetry_observer([observed](const ControlTelemetry& record) {
+    observed->diagnostics.on_telemetry(record);
+    if (record.kind == ControlTelemetry::Kind::kTick) observed->poses.push(record.stamp, record.pose);
+  });
+  return api;
+}
+
+std::vector<dds_entity_t> DaemonApi::readers() const {
+  return {instruction_in_.handle(), cancel_in_.handle(), estop_in_.handle(), teleop_in_.handle()};
+}
+
+void DaemonApi::step(Timestamp now) {
+  observed_->diagnostics.on_io_step();
+  take_commands(now);
+  publish_odometry(now);
+  publish_plan();
+  publish_waypoint();
+  publish_status(now);
+  publish_diagnostics(now);
+}
+
+bool DaemonApi::reject(Timestamp now, api::RejectReason reason, const char* topic,
+                       const std::string& detail) {
+  rejects_.add(reason);
+  const std::string why(api::to_string(reason));
+  log_.log(now, spdlog::level::warn, std::string("api-") + topic + "-" + why,
+           std::string("DDS API: rejected a command on ") + topic + " (" + why + ")" +
+               (detail.empty() ? "" : ": " + detail));
+  return false;
+}
+
+void DaemonApi::on_instruction(Timestamp now, const char* data) {
+  const std::string text = data != nullptr ? data : "";
+  ++commands_.instruction;
+  api::LastInstruction last;
+  last.n = commands_.instruction;
+  last.text = excerpt(text);
+  api::RejectReason reason{};
+  if (!instruction_bucket_.allow(now)) {
+    reason = api::RejectReason::kRateLimited;
+    last.reason = "rate limited: more than " + std::to_string(config_.command_burst) +
+                  " instructions at once (api.command_rate_hz)";
+    reject(now, reason, api::kInstructionTopic, "");
+  } else if (!api::check_instruction(text, static_cast<std::size_t>(config_.max_instruction_bytes), reason)) {
+    last.reason = std::string(api::to_string(reason));
+    if (reason == api::RejectReason::kTooLong) {
+      last.reason += ": " + std::to_string(text.size()) + " bytes, at most " +
+                     std::to_string(config_.max_instruction_bytes) + " (api.max_instruction_bytes)";
+    }
+    reject(now, reason, api::kInstructionTopic, last.reason);
+  } else if (Status s = instruct_(text); !s) {
+    last.reason = s.message();
+    reject(now, api::RejectReason::kRefused, api::kInstructionTopic, s.message());
+  } else {
+    last.accepted = true;
+    spdlog::info("DDS API: instruction accepted: {}", excerpt(text));
+  }
+  last_instruction_ = std::move(last);
+}
+
+void DaemonApi::take_commands(Timestamp now) {
+  instruction_in_.take(
+      [&](const dds::msg::String& sample, const dds_sample_info_t&) { on_instruction(now, sample.data); });
+  cancel_in_.take([&](const dds::msg::Empty&, const dds_sample_info_t&) {
+    ++commands_.cancel;
+    if (!cancel_bucket_.allow(now)) {
+      reject(now, api::RejectReason::kRateLimited, api::kCancelTopic, "");
+      return;
+    }
+    spdlog::info("DDS API: cancel");
+    runtime_.cancel();
+  });
+  estop_in_.take([&](const dds::msg::Bool& sample, const dds_sample_info_t&) {
+    if (sample.data) {
+      // Never rate limited: stopping the robot must always work.
+      ++commands_.estop;
+      spdlog::warn("DDS API: e-stop engaged");
+      runtime_.estop();
+      return;
+    }
+    ++commands_.release;
+    if (!release_bucket_.allow(now)) {
+      reject(now, api::RejectReason::kRateLimited, api::kEstopTopic, "release");
+      return;
+    }
+    spdlog::info("DDS API: e-stop released");
+    runtime_.release();
+  });
+  teleop_in_.take([&](const dds::msg::Twist& sample, const dds_sample_info_t&) {
+    ++commands_.teleop;
+    const Twist2 twist = dds::from_ros_twist(sample);
+    if (!api::finite(twist)) {
+      reject(now, api::RejectReason::kNonFinite, api::kTeleopTopic, "");
+      return;
+    }
+    if (!teleop_bucket_.allow(now)) {
+      reject(now, api::RejectReason::kRateLimited, api::kTeleopTopic, "");
+      return;
+    }
+    runtime_.teleop(twist);
+  });
+}
+
+void DaemonApi::publish_odometry(Timestamp now) {
+  if (now < next_odom_) return;
+  const double rate = config_.odom_rate_hz > 0.0 ? config_.odom_rate_hz : runtime_.config().rt.io.rate_hz;
+  next_odom_ += period_of(rate);
+  if (next_odom_ <= now) next_odom_ = now + period_of(rate);
+  const RuntimeSnapshot& snap = runtime_.snapshot();
+  if (snap.control_ticks == 0) return;
+  const dds::msg::Odometry odom =
+      api::odometry(snap.pose, snap.measured, dds::ros_now(), config_.odom_frame, config_.base_frame);
+  if (Status s = odom_out_.write(odom); !s) log_.log(now, spdlog::level::warn, "api-odom", s.message());
+}
+
+void DaemonApi::publish_plan() {
+  const RuntimeSnapshot& snap = runtime_.snapshot();
+  if (!snap.plan || snap.plan->chunk.seq == plan_seq_) return;
+  plan_seq_ = snap.plan->chunk.seq;
+  // The chunk's t0 on the wall clock: its age on the runtime's clock, back from now.
+  const std::int64_t t0_wall = wall_ns(dds::ros_now()) - (snap.stamp - snap.plan->chunk.t0);
+  const api::PathMessage path(snap.plan->chunk, snap.plan->origin, t0_wall, config_.odom_frame);
+  if (Status s = plan_out_.write(path.message()); !s)
+    log_.log(snap.stamp, spdlog::level::warn, "api-plan", s.message());
+}
+
+void DaemonApi::publish_waypoint() {
+  const RuntimeSnapshot& snap = runtime_.snapshot();
+  if (!snap.waypoint || snap.waypoint->seq == waypoint_seq_) return;
+  const Waypoint& w = *snap.waypoint;
+  waypoint_seq_ = w.seq;
+  const Pose2 base = observed_->poses.pose_at(w.context_time, millis(50)).value_or(snap.pose);
+  waypoint_target_ = w.mode == WaypointMode::kStop ? base : base.compose(Pose2{w.dx_m, w.dy_m, w.dtheta_rad});
+  const dds::msg::PoseStamped target =
+      api::pose_stamped(waypoint_target_, dds::ros_now(), config_.odom_frame);
+  if (Status s = waypoint_out_.write(target); !s) {
+    log_.log(snap.stamp, spdlog::level::warn, "api-waypoint", s.message());
+  }
+}
+
+std::string DaemonApi::change_key() const {
+  const RuntimeSnapshot& snap = runtime_.snapshot();
+  return std::string(to_string(runtime_.state())) + "|" + runtime_.state_reason() + "|" +
+         std::string(to_string(snap.control_mode)) + "|" + snap.instruction + "|" +
+         std::to_string(waypoint_seq_) + "|" +
+         std::to_string(commands_.instruction + commands_.cancel + commands_.estop + commands_.release) +
+         "|" + std::to_string(rejects_.total());
+}
+
+void DaemonApi::publish_status(Timestamp now) {
+  // On every change (at most every 50 ms, so a flood of rejected commands cannot flood the status
+  // too), and periodically.
+  std::string key = change_key();
+  const bool changed = key != last_key_ && now - last_status_ >= millis(50);
+  if (!changed && now < next_status_) return;
+  last_key_ = std::move(key);
+  last_status_ = now;
+  next_status_ = now + period_of(config_.status_rate_hz);
+
+  const RuntimeSnapshot& snap = runtime_.snapshot();
+  api::StatusInputs in;
+  in.stamp_ns = wall_ns(dds::ros_now());
+  in.state = std::string(to_string(runtime_.state()));
+  in.reason = runtime_.state_reason();
+  in.control_mode = std::string(to_string(snap.control_mode));
+  in.instruction = snap.instruction;
+  in.episodes_finished = snap.episodes_finished;
+  in.pose = snap.pose;
+  in.command = snap.command;
+  if (snap.waypoint && waypoint_seq_ == snap.waypoint->seq) {
+    in.waypoint = snap.waypoint;
+    in.waypoint_target = waypoint_target_;
+  }
+  if (runtime_.state() == LifecycleState::kFault) in.faults.push_back(runtime_.state_reason());
+  if (snap.missed_deadlines_in_a_row > 0) {
+    in.faults.push_back("control: " + std::to_string(snap.missed_deadlines_in_a_row) +
+                        " deadlines missed in a row");
+  }
+  in.commands = commands_;
+  in.rejects = rejects_;
+  in.last_instruction = last_instruction_;
+  const std::string json = api::status_json(in);
+  dds::msg::String message{};
+  message.data = const_cast<char*>(json.c_str());
+  if (Status s = status_out_.write(message); !s)
+    log_.log(now, spdlog::level::warn, "api-status", s.message());
+}
+
+void DaemonApi::publish_diagnostics(Timestamp now) {
+  if (now < next_diagnostics_) return;
+  const bool first = next_diagnostics_ == 0;
+  next_diagnostics_ = now + period_of(config_.diagnostics_rate_hz);
+  const api::DiagnosticsFigures figures = observed_->diagnostics.figures(now, runtime_, rejects_);
+  if (first) return;  // the rates need a window
+  last_diagnostics_ = api::make_report(figures, hardware_id_);
+  const api::DiagnosticArrayMessage message(last_diagnostics_);
+  if (Status s = diagnostics_out_.write(message.message()); !s) {
+    log_.log(now, spdlog::level::warn, "api-diagnostics", s.message());
+  }
+}
+
+}  // namespace robostral

@@ -1,0 +1,270 @@
+#include "daemon/recording/recording_part.hpp"
+
+#include <ctime>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "daemon/recording/recorded_config.hpp"
+#include "daemon/recording/ros2_cdr_messages.hpp"
+
+namespace robostral::recording {
+namespace {
+
+constexpr Duration kErrorPause = seconds(1.0);
+constexpr std::size_t kRememberedFrames = 256;
+
+RosTime stamp_of(Timestamp t) {
+  return RosTime::from_nanos(t);
+}
+
+nlohmann::json waypoint_json(const Waypoint& w) {
+  return {{"seq", w.seq},
+          {"mode", std::string(to_string(w.mode))},
+          {"u_px", w.u_px},
+          {"v_px", w.v_px},
+          {"dx_m", w.dx_m},
+          {"dy_m", w.dy_m},
+          {"dtheta_rad", w.dtheta_rad},
+          {"context_frame_id", w.context_frame_id},
+          {"context_time", w.context_time}};
+}
+
+}  // namespace
+
+std::string default_recording_name() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof(text), "robostral-%Y%m%d-%H%M%S", &utc);
+  return text;
+}
+
+RecordingPart::RecordingPart(Runtime& runtime, const RecordingConfig& config, std::string name)
+    : runtime_(runtime), config_(config), recorder_(config, std::move(name)) {
+  const auto add = [this](const char* topic, const MessageSchema& schema) {
+    const std::uint16_t id = recorder_.add_topic(topic, schema);
+    topics_.emplace_back(topic, id);
+    return id;
+  };
+  config_ch_ = add("/robostral/config", string_schema());
+  state_ch_ = add("/robostral/state", string_schema());
+  odom_ch_ = add("/odom", odometry_schema());
+  cmd_ch_ = add("/cmd_vel", twist_stamped_schema());
+  plan_ch_ = add("/robostral/plan", path_schema());
+  chunk_ch_ = add("/robostral/chunk", string_schema());
+  waypoint_ch_ = add("/robostral/waypoint", pose_stamped_schema());
+  vlm_ch_ = add("/robostral/vlm", string_schema());
+  image_ch_ = add("/camera/image/compressed", compressed_image_schema());
+  diag_ch_ = add("/diagnostics", diagnostic_array_schema());
+  if (config_.camera_rate_hz > 0.0) camera_period_ = static_cast<Duration>(1e9 / config_.camera_rate_hz);
+  runtime_.planner().enable_exchange_log();
+  runtime_.add_telemetry_observer([this](const ControlTelemetry& record) { on_telemetry(record); });
+}
+
+RecordingPart::~RecordingPart() {
+  (void)recorder_.close();
+}
+
+std::uint16_t RecordingPart::channel(const std::string& topic) const {
+  for (const auto& [name, id] : topics_) {
+    if (name == topic) return id;
+  }
+  return 0;
+}
+
+std::map<std::string, std::uint64_t> RecordingPart::written_per_topic() const {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& [name, id] : topics_) out[name] = recorder_.messages_written(id);
+  return out;
+}
+
+void RecordingPart::write(std::uint16_t channel, Timestamp t, const std::vector<std::uint8_t>& data,
+                          bool latched) {
+  if (stopped_) return;
+  if (!started_) {
+    // Every file starts with the configuration (latched), so each one replays on its own.
+    started_ = true;
+    const std::string json = recorded_config_json(runtime_.config(), runtime_.platform().capabilities());
+    write(config_ch_, t, encode_string(json), true);
+  }
+  if (t < paused_until_ && counters_.write_errors > 0) {
+    ++counters_.dropped;
+    return;
+  }
+  const auto log_time = static_cast<std::uint64_t>(t > 0 ? t : 0);
+  const Status s =
+      latched ? recorder_.write_latched(channel, log_time, data) : recorder_.write(channel, log_time, data);
+  if (s) {
+    ++counters_.messages;
+    return;
+  }
+  ++counters_.write_errors;
+  paused_until_ = t + kErrorPause;
+  log_.log(t, spdlog::level::err, "recording-write",
+           "recording: " + s.message() + " (recording pauses for 1 s; the robot is not affected)");
+}
+
+void RecordingPart::on_telemetry(const ControlTelemetry& record) {
+  if (record.kind != ControlTelemetry::Kind::kTick) return;
+  poses_.push(record.stamp, record.pose);
+  BaseState state;
+  state.stamp = record.stamp;
+  state.pose = record.pose;
+  state.twist = record.measured;
+  write(odom_ch_, record.stamp, encode_odometry(stamp_of(record.stamp), "odom", "base_link", state));
+  write(cmd_ch_, record.stamp, encode_twist_stamped(stamp_of(record.stamp), "base_link", record.command));
+}
+
+void RecordingPart::record_frame(const Frame& frame) {
+  if (recorded_frames_.contains(frame.id)) return;
+  std::vector<std::uint8_t> jpeg;
+  if (frame.image.empty() ||
+      !cv::imencode(".jpg", frame.image, jpeg, {cv::IMWRITE_JPEG_QUALITY, config_.jpeg_quality})) {
+    return;
+  }
+  recorded_frames_.insert(frame.id);
+  recorded_order_.push_back(frame.id);
+  if (recorded_order_.size() > kRememberedFrames) {
+    recorded_frames_.erase(recorded_order_.front());
+    recorded_order_.erase(recorded_order_.begin());
+  }
+  write(image_ch_, frame.capture_time,
+        encode_compressed_image(stamp_of(frame.capture_time), runtime_.config().camera.name, "jpeg", jpeg));
+  ++counters_.frames;
+}
+
+void RecordingPart::record_exchanges() {
+  exchanges_.clear();
+  runtime_.planner().take_exchanges(exchanges_);
+  for (const planner::VlmExchange& e : exchanges_) {
+    // The frame the call was made on, so the request's frame ids resolve in the recording.
+    if (FramePtr frame = runtime_.frames().find(e.frame_id)) record_frame(*frame);
+    nlohmann::json json = {{"frame_id", e.frame_id},
+                           {"frame", runtime_.config().camera.name + "/" + std::to_string(e.capture_time)},
+                           {"capture_time", e.capture_time},
+                           {"sent_time", e.sent_time},
+                           {"answered_time", e.answered_time},
+                           {"native_size", {e.native_width, e.native_height}},
+                           {"sent_size", {e.sent_width, e.sent_height}},
+                           {"image_count", e.image_count},
+                           {"outcome", std::string(to_string(e.outcome))},
+                           {"reason", e.reason},
+                           {"reply", e.reply},
+                           {"error", e.error}};
+    nlohmann::json request = nlohmann::json::parse(e.request, nullptr, false);
+    json["request"] = request.is_discarded() ? nlohmann::json(e.request) : std::move(request);
+    if (e.waypoint) json["waypoint"] = waypoint_json(*e.waypoint);
+    write(vlm_ch_, e.answered_time,
+          encode_string(json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
+    ++counters_.exchanges;
+  }
+}
+
+void RecordingPart::record_plan(const PlannedChunk& plan) {
+  const ActionChunk& chunk = plan.chunk;
+  path_scratch_.clear();
+  for (std::size_t i = 0; i < chunk.count; ++i) path_scratch_.push_back(plan.origin.compose(chunk.poses[i]));
+  write(plan_ch_, chunk.t0, encode_path(stamp_of(chunk.t0), "odom", path_scratch_));
+  const nlohmann::json meta = {
+      {"seq", chunk.seq},     {"waypoint_seq", chunk.waypoint_seq},
+      {"t0", chunk.t0},       {"dt", chunk.dt},
+      {"count", chunk.count}, {"origin", {plan.origin.x, plan.origin.y, plan.origin.theta}}};
+  write(chunk_ch_, chunk.t0, encode_string(meta.dump()));
+}
+
+void RecordingPart::record_waypoint(const Waypoint& waypoint) {
+  // The target in the odometry frame: the base at the context frame's time, moved by (dx, dy, dθ).
+  const std::optional<Pose2> base = poses_.pose_at(waypoint.context_time, millis(50));
+  const Pose2 origin = base ? *base : runtime_.snapshot().pose;
+  const Pose2 target = origin.compose({waypoint.dx_m, waypoint.dy_m, waypoint.dtheta_rad});
+  write(waypoint_ch_, waypoint.context_time,
+        encode_pose_stamped(stamp_of(waypoint.context_time), "odom", target));
+}
+
+void RecordingPart::record_state(Timestamp now) {
+  const LifecycleState state = runtime_.state();
+  const std::string& reason = runtime_.state_reason();
+  if (last_state_ == state && last_reason_ == reason) return;
+  last_state_ = state;
+  last_reason_ = reason;
+  const nlohmann::json json = {{"state", std::string(to_string(state))},
+                               {"reason", reason},
+                               {"instruction", runtime_.snapshot().instruction}};
+  write(state_ch_, now, encode_string(json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)),
+        true);
+}
+
+void RecordingPart::record_diagnostics(Timestamp now) {
+  const RuntimeSnapshot& snap = runtime_.snapshot();
+  const planner::PlannerCounters planner = runtime_.planner().counters();
+  const auto n = [](std::uint64_t v) { return std::to_string(v); };
+  std::vector<DiagnosticEntry> entries;
+  entries.push_back({snap.missed_deadlines_in_a_row > 0 ? std::uint8_t{1} : std::uint8_t{0},
+                     "robostral/control",
+                     std::string(to_string(snap.control_mode)),
+                     {{"ticks", n(snap.control_ticks)},
+                      {"missed_deadlines_in_a_row", n(snap.missed_deadlines_in_a_row)},
+                      {"telemetry_drops", n(snap.telemetry_drops)}}});
+  entries.push_back(
+      {planner.timeouts + planner.http_errors + planner.unavailable > 0 ? std::uint8_t{1} : std::uint8_t{0},
+       "robostral/planner",
+       std::string(to_string(runtime_.state())),
+       {{"calls", n(planner.calls)},
+        {"successes", n(planner.successes)},
+        {"rejects", n(planner.total_rejects())},
+        {"timeouts", n(planner.timeouts)},
+        {"http_errors", n(planner.http_errors)},
+        {"exchanges_dropped", n(runtime_.planner().exchanges_dropped())}}});
+  entries.push_back({counters_.write_errors > 0 ? std::uint8_t{1} : std::uint8_t{0},
+                     "robostral/recording",
+                     counters_.write_errors > 0 ? "write errors" : "ok",
+                     {{"messages", n(counters_.messages)},
+                      {"write_errors", n(counters_.write_errors)},
+                      {"dropped", n(counters_.dropped)},
+                      {"frames", n(counters_.frames)},
+                      {"files", n(recorder_.files().size())}}});
+  write(diag_ch_, now, encode_diagnostic_array(stamp_of(now), entries));
+}
+
+void RecordingPart::step(Timestamp now) {
+  if (stopped_) return;
+  record_state(now);
+  record_exchanges();
+  const RuntimeSnapshot& snap = runtime_.snapshot();
+  if (snap.waypoint && snap.waypoint->seq != last_waypoint_seq_) {
+    last_waypoint_seq_ = snap.waypoint->seq;
+    record_waypoint(*snap.waypoint);
+  }
+  if (snap.plan && snap.plan->chunk.seq != last_plan_seq_) {
+    last_plan_seq_ = snap.plan->chunk.seq;
+    record_plan(*snap.plan);
+  }
+  if (camera_period_ > 0 && now >= next_frame_) {
+    FramePtr frame = runtime_.frames().latest();
+    if (frame && frame->id != last_frame_id_) {
+      last_frame_id_ = frame->id;
+      record_frame(*frame);
+      next_frame_ = now + camera_period_;
+    }
+  }
+  if (now >= next_diagnostics_) {
+    record_diagnostics(now);
+    next_diagnostics_ = now + seconds(1.0);
+  }
+}
+
+void RecordingPart::stop(Timestamp now) {
+  if (stopped_) return;
+  step(now);
+  stopped_ = true;
+  if (Status s = recorder_.close(); !s) {
+    log_.log(now, spdlog::level::err, "recording-close", "recording: " + s.message());
+  }
+  if (!recorder_.files().empty()) {
+    spdlog::info("recording: {} messages in {} file(s), the newest {}", counters_.messages,
+                 recorder_.files().size(), recorder_.files().back());
+  }
+}
+
+}  // namespace robostral::recording

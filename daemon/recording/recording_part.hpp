@@ -1,0 +1,101 @@
+// RecordingPart: the io thread's recorder (recording.enabled). It writes, through Recorder (MCAP,
+// ROS 2 CDR, rotation by size and count):
+//   /robostral/config          std_msgs/String JSON   the settings replay needs (latched: every file)
+//   /robostral/state           std_msgs/String JSON   lifecycle state and reason, on change (latched)
+//   /odom                      nav_msgs/Odometry      every control tick (pose, measured twist)
+//   /cmd_vel                   geometry_msgs/TwistStamped  every control tick (the command sent)
+//   /robostral/plan            nav_msgs/Path          every chunk, in the odometry frame
+//   /robostral/chunk           std_msgs/String JSON   every chunk's seq, waypoint, t0, dt and origin
+//   /robostral/waypoint        geometry_msgs/PoseStamped  every accepted waypoint's target in odom
+//   /robostral/vlm             std_msgs/String JSON   every VLM exchange (images as frame ids)
+//   /camera/image/compressed   sensor_msgs/CompressedImage  JPEG at recording.camera_rate_hz, and
+//                                                     every frame a VLM call was made on
+//   /diagnostics               diagnostic_msgs/DiagnosticArray  at 1 Hz
+// Log time and header stamps are the data's monotonic time (capture, tick, chunk t0, answer).
+// A write error (disk full, unwritable directory) is counted, logged rate-limited, and pauses
+// recording for a second; it never reaches the robot's threads.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "core/pose_history.hpp"
+#include "daemon/io/io_part.hpp"
+#include "daemon/recording/recorder.hpp"
+#include "daemon/runtime/runtime.hpp"
+#include "daemon/service/rate_limited_log.hpp"
+
+namespace robostral::recording {
+
+struct RecordingCounters {
+  std::uint64_t messages = 0;      // written
+  std::uint64_t write_errors = 0;  // failed writes (each pauses recording for a second)
+  std::uint64_t dropped = 0;       // not written because recording was paused by an error
+  std::uint64_t frames = 0;        // camera frames written
+  std::uint64_t exchanges = 0;     // VLM exchanges written
+};
+
+// "robostral-<UTC date>-<time>": a name per daemon start, so a restart never overwrites a recording.
+std::string default_recording_name();
+
+class RecordingPart final : public IoPart {
+ public:
+  // Registers a telemetry observer and turns the planner's exchange log on: construct before the
+  // io thread starts, and keep the part alive as long as the runtime's io_step runs.
+  // `name` starts each file's name: <recording.directory>/<name>-<index>.mcap.
+  RecordingPart(Runtime& runtime, const RecordingConfig& config, std::string name);
+  ~RecordingPart() override;
+  RecordingPart(const RecordingPart&) = delete;
+  RecordingPart& operator=(const RecordingPart&) = delete;
+
+  void step(Timestamp now) override;
+  void stop(Timestamp now) override;
+
+  const Recorder& recorder() const { return recorder_; }
+  const RecordingCounters& counters() const { return counters_; }
+  // The channel a topic was registered on (0 for none), and the messages written per topic.
+  std::uint16_t channel(const std::string& topic) const;
+  std::map<std::string, std::uint64_t> written_per_topic() const;
+
+ private:
+  void on_telemetry(const ControlTelemetry& record);
+  void write(std::uint16_t channel, Timestamp t, const std::vector<std::uint8_t>& data, bool latched = false);
+  void record_frame(const Frame& frame);
+  void record_exchanges();
+  void record_plan(const PlannedChunk& plan);
+  void record_waypoint(const Waypoint& waypoint);
+  void record_state(Timestamp now);
+  void record_diagnostics(Timestamp now);
+
+  Runtime& runtime_;
+  RecordingConfig config_;
+  Recorder recorder_;
+  RateLimitedLog log_;
+  RecordingCounters counters_;
+  std::vector<std::pair<std::string, std::uint16_t>> topics_;
+  std::uint16_t config_ch_, state_ch_, odom_ch_, cmd_ch_, plan_ch_, chunk_ch_, waypoint_ch_, vlm_ch_,
+      image_ch_, diag_ch_;
+
+  bool started_ = false;
+  bool stopped_ = false;
+  Timestamp paused_until_ = 0;
+  PoseHistory<2048> poses_;  // 20 s of ticks: anchors waypoints inferred on older frames
+  Duration camera_period_ = 0;
+  Timestamp next_frame_ = 0;
+  std::uint64_t last_frame_id_ = 0;
+  std::unordered_set<std::uint64_t> recorded_frames_;  // recent ids, so a frame is written once
+  std::vector<std::uint64_t> recorded_order_;
+  std::uint64_t last_plan_seq_ = 0;
+  std::uint64_t last_waypoint_seq_ = 0;
+  std::optional<LifecycleState> last_state_;
+  std::string last_reason_;
+  Timestamp next_diagnostics_ = 0;
+  std::vector<planner::VlmExchange> exchanges_;
+  std::vector<Pose2> path_scratch_;
+};
+
+}  // namespace robostral::recording

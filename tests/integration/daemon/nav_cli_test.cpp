@@ -1,0 +1,203 @@
+// robostral-nav's DDS commands against a running robostral-navd (sim platform, folder camera, a fake
+// OpenAI server, DDS on loopback): instruct, status, estop, release, cancel, teleop, top --once and
+// instruct --wait; and with no daemon, a clear error and exit code 1. Domains 174..176.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "tests/integration/planner/fake_openai_server.hpp"
+
+namespace robostral {
+namespace {
+
+namespace fs = std::filesystem;
+using planner::testing::completion;
+using planner::testing::FakeOpenAiServer;
+using planner::testing::FakeReply;
+
+struct NavRun {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+// Runs robostral-nav with `args` (shell words) and collects its output.
+NavRun nav(const std::string& args) {
+  const std::string command = std::string(ROBOSTRAL_NAV) + " " + args + " 2>&1";
+  NavRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  return run;
+}
+
+class NavCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) / ("nav-cli-" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "frames");
+    for (int i = 0; i < 4; ++i) {
+      const cv::Mat image(480, 640, CV_8UC3, cv::Scalar(40.0 * i, 90, 160));
+      cv::imwrite((dir_ / "frames" / ("frame" + std::to_string(i) + ".png")).string(), image);
+    }
+  }
+  void TearDown() override {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+    fs::remove_all(dir_);
+  }
+
+  void start_daemon(const std::string& url, int domain) {
+    const fs::path config = dir_ / "navd.yaml";
+    std::ofstream(config) << "platform: {type: sim, name: cli-bot}\n"
+                          << "camera: {source: folder, path: " << (dir_ / "frames").string()
+                          << ", loop: true, fps: 10}\n"
+                          << "planner: {url: \"" << url << "\", min_period_s: 0.3, timeout_s: 5}\n"
+                          << "dds: {enabled: true, domain_id: " << domain
+                          << ", interface: lo, multicast: false, peers: [127.0.0.1]}\n"
+                          << "rt: {lock_memory: false}\n";
+    const std::string log = (dir_ / "navd.log").string();
+    pid_ = fork();
+    if (pid_ == 0) {
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, STDERR_FILENO);
+      dup2(fd, STDOUT_FILENO);
+      execl(ROBOSTRAL_NAVD, ROBOSTRAL_NAVD, "--config", config.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+
+  int stop_daemon() {
+    kill(pid_, SIGTERM);
+    int status = 0;
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (std::chrono::steady_clock::now() < give_up) {
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return -1;
+  }
+
+  std::string log() const {
+    std::ifstream in(dir_ / "navd.log");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  fs::path dir_;
+  pid_t pid_ = -1;
+};
+
+nlohmann::json parse(const NavRun& run) {
+  const std::size_t brace = run.output.find('{');
+  if (brace == std::string::npos) return {};
+  return nlohmann::json::parse(run.output.substr(brace), nullptr, false);
+}
+
+TEST_F(NavCli, RoundTripsWithARunningDaemon) {
+  std::atomic<bool> say_stop{false};
+  FakeOpenAiServer server([&](std::size_t) {
+    return FakeReply{200, completion(say_stop ? R"({"action":"stop"})"
+                                              : R"({"action":"move","dx":4.0,"dy":0.0,"dtheta":0.0})")};
+  });
+  start_daemon(server.url(), 174);
+  const std::string dds = " --domain 174 --loopback";
+  // The daemon is up once it answers `status`.
+  NavRun status;
+  for (int i = 0; i < 10 && status.code != 0; ++i) status = nav("status" + dds + " --timeout 3");
+  ASSERT_EQ(status.code, 0) << status.output << log();
+  EXPECT_EQ(parse(status)["state"], "active") << status.output;
+
+  NavRun run = nav("instruct 'drive down the hall'" + dds);
+  ASSERT_EQ(run.code, 0) << run.output << log();
+  EXPECT_NE(run.output.find("instruction accepted: navigating"), std::string::npos) << run.output;
+  status = nav("status" + dds);
+  ASSERT_EQ(status.code, 0) << status.output;
+  EXPECT_EQ(parse(status)["state"], "navigating");
+  EXPECT_EQ(parse(status)["instruction"], "drive down the hall");
+
+  run = nav("estop" + dds);
+  ASSERT_EQ(run.code, 0) << run.output << log();
+  EXPECT_NE(run.output.find("e-stop engaged: estop"), std::string::npos) << run.output;
+  run = nav("instruct 'go anyway'" + dds);
+  EXPECT_EQ(run.code, 1) << run.output;
+  EXPECT_NE(run.output.find("instruction refused"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("estop"), std::string::npos) << run.output;
+  run = nav("release" + dds);
+  ASSERT_EQ(run.code, 0) << run.output << log();
+  EXPECT_NE(run.output.find("e-stop released: idle"), std::string::npos) << run.output;
+
+  run = nav("instruct 'drive down the hall'" + dds);
+  ASSERT_EQ(run.code, 0) << run.output;
+  run = nav("cancel" + dds);
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("cancelled: idle"), std::string::npos) << run.output;
+
+  // Teleop moves the robot; the status shows it.
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // at rest after the cancel
+  const double x_before = parse(nav("status" + dds))["pose"]["x"].get<double>();
+  run = nav("teleop 0.3 0 0 --for 1.5" + dds);
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("teleop: sent"), std::string::npos) << run.output;
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const nlohmann::json after = parse(nav("status" + dds));
+  EXPECT_GT(after["pose"]["x"].get<double>(), x_before + 0.1) << after.dump();
+  EXPECT_NE(after["control_mode"], "teleop") << "released after silence: " << after.dump();
+  EXPECT_GE(after["commands"]["teleop"].get<int>(), 20);
+
+  run = nav("top --once" + dds);
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("robostral/threads"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("control_hz"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("wake_p99_us"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("telemetry_ring"), std::string::npos) << run.output;
+
+  // --wait blocks until the episode ends: the VLM says STOP and the robot comes to rest.
+  say_stop = true;
+  run = nav("instruct 'stop where you are' --wait --wait-limit 60" + dds);
+  EXPECT_EQ(run.code, 0) << run.output << log();
+  EXPECT_NE(run.output.find("episode ended: idle (arrived"), std::string::npos) << run.output;
+
+  EXPECT_EQ(stop_daemon(), 0) << log();
+}
+
+TEST_F(NavCli, WithoutADaemonCommandsFailClearly) {
+  NavRun run = nav("instruct 'go' --domain 175 --loopback --timeout 1");
+  EXPECT_EQ(run.code, 1) << run.output;
+  EXPECT_NE(run.output.find("no robostral-navd answered on DDS domain 175"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("/robostral/status"), std::string::npos) << run.output;
+  run = nav("teleop 0.1 0 0 --for 0.5 --domain 175 --loopback --timeout 1");
+  EXPECT_EQ(run.code, 1) << run.output;
+  EXPECT_NE(run.output.find("no reader on /robostral/teleop"), std::string::npos) << run.output;
+  run = nav("top --once --domain 175 --loopback --timeout 1");
+  EXPECT_EQ(run.code, 1) << run.output;
+  EXPECT_NE(run.output.find("/diagnostics"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace robostral

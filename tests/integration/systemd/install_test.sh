@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# `cmake --install` puts the binaries, the unit, its sysusers.d and tmpfiles.d entries and the
+# example configurations where README.md and docs/configuration.md say.
+set -u
+build=$1
+fail() { echo "FAIL: $*" >&2; exit 1; }
+prefix=$(mktemp -d)
+trap 'rm -rf "$prefix"' EXIT
+
+out=$(cmake --install "$build" --prefix "$prefix" 2>&1) || fail "cmake --install failed: $out"
+for f in bin/robostral-navd bin/robostral-nav \
+         lib/systemd/system/robostral-navd.service \
+         lib/sysusers.d/robostral-navd.conf lib/tmpfiles.d/robostral-navd.conf \
+         share/robostral-navd/examples/sim.yaml share/robostral-navd/examples/jetauto.yaml \
+         share/robostral-navd/examples/odrive_diff.yaml share/robostral-navd/examples/agilex.yaml \
+         share/robostral-navd/examples/galaxea_r1.yaml share/robostral-navd/examples/ros2_cmd_vel.yaml \
+         share/robostral-navd/examples/unitree_go2.yaml share/robostral-navd/examples/px4.yaml; do
+  [ -f "$prefix/$f" ] || fail "cmake --install did not install $f (got: $(cd "$prefix" && find . -type f | sort | tr '\n' ' '))"
+done
+# The unit names the configured prefix (CMAKE_INSTALL_PREFIX), not the one given to --install.
+grep -Eq "^ExecStart=/.*/bin/robostral-navd --config /etc/robostral-navd/config.yaml\$" \
+  "$prefix/lib/systemd/system/robostral-navd.service" ||
+  fail "the installed unit does not run robostral-navd on /etc/robostral-navd/config.yaml"
+ls "$prefix"/share/doc/*/README.md "$prefix"/share/doc/*/configuration.md >/dev/null 2>&1 ||
+  fail "README.md and configuration.md are not under share/doc"
+# An installed example is valid for the installed daemon.
+"$prefix/bin/robostral-navd" --check-config "$prefix/share/robostral-navd/examples/sim.yaml" >/dev/null 2>&1 ||
+  fail "the installed sim example does not pass --check-config"
+echo "install: every file in place under $prefix"
