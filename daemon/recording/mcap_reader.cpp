@@ -7,20 +7,12 @@
 #include <vector>
 
 #include "daemon/recording/crc32.hpp"
+#include "daemon/recording/mcap_format.hpp"
 
 namespace robostral::recording {
 namespace {
 
-constexpr std::uint8_t kMagic[] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
-enum Opcode : std::uint8_t {
-  kHeader = 0x01,
-  kFooter = 0x02,
-  kSchema = 0x03,
-  kChannel = 0x04,
-  kMessage = 0x05,
-  kChunk = 0x06,
-  kDataEnd = 0x0F
-};
+using namespace mcap;  // the format's constants
 
 // Little-endian fields of one record body, bounds-checked.
 class Body {

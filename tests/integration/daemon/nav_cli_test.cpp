@@ -1,25 +1,19 @@
 // robostral-nav's DDS commands against a running robostral-navd (sim platform, folder camera, a fake
 // OpenAI server, DDS on loopback): instruct, status, estop, release, cancel, teleop, top --once and
 // instruct --wait; and with no daemon, a clear error and exit code 1. Domains 174..176.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
 #include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 #include <string>
 #include <thread>
 
+#include "tests/integration/daemon/navd_process.hpp"
 #include "tests/integration/planner/fake_openai_server.hpp"
 
 namespace robostral {
@@ -30,23 +24,11 @@ using planner::testing::completion;
 using planner::testing::FakeOpenAiServer;
 using planner::testing::FakeReply;
 
-struct NavRun {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
+using NavRun = testing::CommandRun;
 
 // Runs robostral-nav with `args` (shell words) and collects its output.
 NavRun nav(const std::string& args) {
-  const std::string command = std::string(ROBOSTRAL_NAV) + " " + args + " 2>&1";
-  NavRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  return run;
+  return testing::run_command(std::string(ROBOSTRAL_NAV) + " " + args);
 }
 
 class NavCli : public ::testing::Test {
@@ -60,13 +42,7 @@ class NavCli : public ::testing::Test {
       cv::imwrite((dir_ / "frames" / ("frame" + std::to_string(i) + ".png")).string(), image);
     }
   }
-  void TearDown() override {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-    fs::remove_all(dir_);
-  }
+  void TearDown() override { fs::remove_all(dir_); }
 
   void start_daemon(const std::string& url, int domain) {
     const fs::path config = dir_ / "navd.yaml";
@@ -77,40 +53,18 @@ class NavCli : public ::testing::Test {
                           << "dds: {enabled: true, domain_id: " << domain
                           << ", interface: lo, multicast: false, peers: [127.0.0.1]}\n"
                           << "rt: {lock_memory: false}\n";
-    const std::string log = (dir_ / "navd.log").string();
-    pid_ = fork();
-    if (pid_ == 0) {
-      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, STDERR_FILENO);
-      dup2(fd, STDOUT_FILENO);
-      execl(ROBOSTRAL_NAVD, ROBOSTRAL_NAVD, "--config", config.c_str(), static_cast<char*>(nullptr));
-      _exit(127);
-    }
+    ASSERT_TRUE(navd_.start(ROBOSTRAL_NAVD, config.string(), (dir_ / "navd.log").string()));
   }
 
   int stop_daemon() {
-    kill(pid_, SIGTERM);
-    int status = 0;
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    while (std::chrono::steady_clock::now() < give_up) {
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return -1;
+    navd_.signal(SIGTERM);
+    return navd_.wait_exit(std::chrono::seconds(10));
   }
 
-  std::string log() const {
-    std::ifstream in(dir_ / "navd.log");
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
+  std::string log() const { return navd_.log(); }
 
   fs::path dir_;
-  pid_t pid_ = -1;
+  testing::NavdProcess navd_;
 };
 
 nlohmann::json parse(const NavRun& run) {

@@ -1,6 +1,6 @@
-// Runs robostral-navd as a child process for the daemon's integration tests: its stdout and stderr
-// go to a log file the test reads; extra environment variables (NOTIFY_SOCKET, ...) are set in the
-// child only. The waits are bounded so a broken daemon fails the test instead of hanging it.
+// Runs robostral-navd as a child process (and robostral-nav commands) for the daemon's integration tests: its
+// stdout and stderr go to a log file the test reads; extra environment variables (NOTIFY_SOCKET, ...) are set
+// in the child only. The waits are bounded so a broken daemon fails the test instead of hanging it.
 #pragma once
 
 #include <fcntl.h>
@@ -8,7 +8,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -18,6 +20,24 @@
 #include <vector>
 
 namespace robostral::testing {
+
+struct CommandRun {
+  int code = -1;       // exit code, 128 when killed by a signal
+  std::string output;  // stdout and stderr
+};
+
+// Runs a shell command (robostral-nav ...) to its end and collects what it printed.
+inline CommandRun run_command(const std::string& command) {
+  CommandRun run;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  return run;
+}
 
 class NavdProcess {
  public:

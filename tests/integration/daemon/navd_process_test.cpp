@@ -1,11 +1,10 @@
 // robostral-navd as a process: driving the simulated robot toward a VLM's answers from a real
 // OpenAI-compatible server on loopback, then SIGTERM while moving: it stops the robot (the last
 // command sent is zero), deactivates the motors and exits 0.
-#include <fcntl.h>
+#include "tests/integration/daemon/navd_process.hpp"
+
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -13,7 +12,6 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <thread>
 
@@ -51,58 +49,31 @@ class NavdProcess : public ::testing::Test {
     return path.string();
   }
 
-  // Starts the daemon with its stderr in a file; returns the pid.
-  pid_t start(const std::string& config) {
-    const std::string log = (dir_ / "navd.log").string();
-    const pid_t pid = fork();
-    if (pid == 0) {
-      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, STDERR_FILENO);
-      dup2(fd, STDOUT_FILENO);
-      execl(ROBOSTRAL_NAVD, ROBOSTRAL_NAVD, "--config", config.c_str(), "--instruct", "drive down the hall",
-            static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    return pid;
+  // Starts the daemon on that configuration with an instruction; its output goes to navd.log.
+  void start(const std::string& config) {
+    ASSERT_TRUE(navd_.start(ROBOSTRAL_NAVD, config, (dir_ / "navd.log").string(),
+                            {"--instruct", "drive down the hall"}));
   }
 
-  // Waits (bounded) for the child; returns its exit status or -1 if it did not exit.
-  static int wait_exit(pid_t pid, std::chrono::seconds limit) {
-    const auto give_up = std::chrono::steady_clock::now() + limit;
-    int status = 0;
-    while (std::chrono::steady_clock::now() < give_up) {
-      if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-    return -1;
-  }
-
-  std::string log() const {
-    std::ifstream in(dir_ / "navd.log");
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
+  std::string log() const { return navd_.log(); }
 
   fs::path dir_;
+  testing::NavdProcess navd_;
 };
 
 TEST_F(NavdProcess, SigtermWhileMovingStopsTheRobotAndExitsZero) {
   FakeOpenAiServer server([](std::size_t) {
     return FakeReply{200, completion(R"({"action":"move","dx":4.0,"dy":0.0,"dtheta":0.0})")};
   });
-  const pid_t pid = start(write_config(server.url()));
-  ASSERT_GT(pid, 0);
+  start(write_config(server.url()));
   // Moving: the VLM has answered a few times.
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (server.requests().size() < 3 && std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ASSERT_GE(server.requests().size(), 3U) << log();
-  kill(pid, SIGTERM);
-  EXPECT_EQ(wait_exit(pid, std::chrono::seconds(10)), 0) << log();
+  navd_.signal(SIGTERM);
+  EXPECT_EQ(navd_.wait_exit(std::chrono::seconds(10)), 0) << log();
 
   const std::string text = log();
   EXPECT_NE(text.find("SIGTERM received: stopping the robot"), std::string::npos) << text;
@@ -118,11 +89,10 @@ TEST_F(NavdProcess, SigtermWhileMovingStopsTheRobotAndExitsZero) {
 
 TEST_F(NavdProcess, UnreachableVlmNeverMovesTheRobot) {
   // Nothing listens on this port: every call fails, so no waypoint and no motion.
-  const pid_t pid = start(write_config("http://127.0.0.1:9/v1/chat/completions"));
-  ASSERT_GT(pid, 0);
+  start(write_config("http://127.0.0.1:9/v1/chat/completions"));
   std::this_thread::sleep_for(std::chrono::seconds(3));
-  kill(pid, SIGTERM);
-  EXPECT_EQ(wait_exit(pid, std::chrono::seconds(10)), 0) << log();
+  navd_.signal(SIGTERM);
+  EXPECT_EQ(navd_.wait_exit(std::chrono::seconds(10)), 0) << log();
   std::smatch match;
   const std::string text = log();
   ASSERT_TRUE(std::regex_search(text, match, std::regex(R"(odometry x=(\S+) y=(\S+))"))) << text;

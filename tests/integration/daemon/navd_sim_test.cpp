@@ -10,7 +10,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
-#include <sstream>
 
 #include "core/time.hpp"
 #include "drivers/dds/cyclone_xml.hpp"
@@ -32,12 +31,6 @@ std::string loopback_dds(int domain) {
          ", interface: lo, multicast: false, peers: [127.0.0.1]}";
 }
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 const Eigen::Vector2d kGoal{5.0, 3.5};
 
 // A datagram socket standing in for systemd's notify socket; collects what the daemon sends.
@@ -115,12 +108,11 @@ TEST_F(NavdSim, AnInstructionOverDdsDrivesToTheGoalStopsAndReturnsToIdle) {
   ASSERT_TRUE(
       navd_.start(ROBOSTRAL_NAVD, write_config(loopback_dds(kEpisodeDomain)), (dir_ / "navd.log").string()));
   // As a user would: robostral-nav sends the instruction over DDS and waits for the episode's end.
-  const std::string instruct = std::string(ROBOSTRAL_NAV) + " instruct \"" + kInstruction +
-                               "\" --wait --wait-limit 300 --loopback --timeout 60 --domain " +
-                               std::to_string(kEpisodeDomain) + " > " + (dir_ / "nav.log").string() + " 2>&1";
-  const int nav = std::system(instruct.c_str());
-  const std::string nav_log = read_file(dir_ / "nav.log");
-  ASSERT_EQ(nav, 0) << nav_log << navd_.log();
+  const testing::CommandRun nav = testing::run_command(
+      std::string(ROBOSTRAL_NAV) + " instruct \"" + kInstruction +
+      "\" --wait --wait-limit 300 --loopback --timeout 60 --domain " + std::to_string(kEpisodeDomain));
+  ASSERT_EQ(nav.code, 0) << nav.output << navd_.log();
+  EXPECT_NE(nav.output.find("episode ended: idle"), std::string::npos) << nav.output;
   navd_.signal(SIGTERM);
   ASSERT_EQ(navd_.wait_exit(std::chrono::seconds(20)), 0) << navd_.log();
   const std::string log = navd_.log();
