@@ -49,3 +49,9 @@ target_compile_definitions(navd_sim_test PRIVATE ROBOSTRAL_NAVD="$<TARGET_FILE:r
 add_dependencies(navd_sim_test robostral-navd robostral-nav)
 robostral_test(NAME episode_fidelity_test SOURCES sim/episode_fidelity_test.cpp LIBS robostral_sim_harness
                LABEL integration TIMEOUT 600)
+
+robostral_test(NAME secrets_test SOURCES secrets_test.cpp
+               LIBS PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json OpenCV::imgcodecs OpenCV::core Threads::Threads
+               LABEL integration TIMEOUT 180)
+target_compile_definitions(secrets_test PRIVATE ROBOSTRAL_NAVD="$<TARGET_FILE:robostral-navd>")
+add_dependencies(secrets_test robostral-navd)
