@@ -185,38 +185,38 @@ Status SimEpisodePart::inject(const std::string& command) {
   std::string kind;
   std::string value;
   words >> kind >> value;
-  ExpertFaults expert = world_.expert().faults();
-  Result<bool> on = parse_switch(value);
   if (kind == "control_stall") {
-    Result<double> s = parse_number(value, 0.0, 60.0);
-    if (!s) return s.status();
+    Result<double> stall_s = parse_number(value, 0.0, 60.0);
+    if (!stall_s) return stall_s.status();
     ++request_.stall_seq;
-    request_.stall_for = seconds(*s);
-  } else if (kind == "feedback_stop" && on) {
-    request_.feedback_stopped = *on;
-  } else if (kind == "write_fail" && on) {
-    request_.write_failing = *on;
-  } else if (kind == "camera_freeze" && on) {
-    world_.camera_faults().frozen.store(*on);
+    request_.stall_for = seconds(*stall_s);
+    world_.platform().request(request_);
     return Status::ok();
-  } else if (kind == "camera_gone" && on) {
-    world_.camera_faults().gone.store(*on);
-    return Status::ok();
-  } else if (kind == "vlm_latency" || kind == "vlm_errors" || kind == "vlm_garbage") {
+  }
+  if (kind == "vlm_latency" || kind == "vlm_errors" || kind == "vlm_garbage") {
     Result<double> x = parse_number(value, 0.0, kind == "vlm_latency" ? 60.0 : 1.0);
     if (!x) return x.status();
+    ExpertFaults expert = world_.expert().faults();
     (kind == "vlm_latency"  ? expert.latency_s
      : kind == "vlm_errors" ? expert.error_rate
                             : expert.garbage_rate) = *x;
     world_.expert().set_faults(expert);
     return Status::ok();
-  } else if (!on && (kind == "feedback_stop" || kind == "write_fail" || kind == "camera_freeze" ||
-                     kind == "camera_gone")) {
-    return on.status();
-  } else {
+  }
+  // The rest are switched on and off.
+  if (kind != "feedback_stop" && kind != "write_fail" && kind != "camera_freeze" && kind != "camera_gone") {
     return Status(StatusCode::kInvalidArgument, "unknown fault '" + kind + "'");
   }
-  world_.platform().request(request_);
+  Result<bool> on = parse_switch(value);
+  if (!on) return on.status();
+  if (kind == "camera_freeze") {
+    world_.camera_faults().frozen.store(*on);
+  } else if (kind == "camera_gone") {
+    world_.camera_faults().gone.store(*on);
+  } else {
+    (kind == "feedback_stop" ? request_.feedback_stopped : request_.write_failing) = *on;
+    world_.platform().request(request_);
+  }
   return Status::ok();
 }
 

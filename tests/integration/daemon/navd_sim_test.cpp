@@ -157,11 +157,18 @@ TEST_F(NavdSim, AStalledControlThreadStopsTheWatchdogNotifications) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ASSERT_GT(faults->matched_readers(), 0U) << "the daemon's fault topic never matched";
-  std::string command = "control_stall 3.0";
-  dds::msg::String sample{};
-  sample.data = command.data();
+  const auto send = [&faults](std::string command) {
+    dds::msg::String sample{};
+    sample.data = command.data();
+    return faults->write(sample).is_ok();
+  };
+  // A malformed fault command is refused, with the reason, and changes nothing.
+  ASSERT_TRUE(send("control_stall soon"));
+  ASSERT_TRUE(
+      navd_.wait_for_log("fault 'control_stall soon' refused: expected a number", std::chrono::seconds(10)))
+      << navd_.log();
   const Timestamp injected = monotonic_now();
-  ASSERT_TRUE(faults->write(sample).is_ok());
+  ASSERT_TRUE(send("control_stall 3.0"));
   ASSERT_TRUE(navd_.wait_for_log("watchdog withheld", std::chrono::seconds(10))) << navd_.log();
   std::this_thread::sleep_for(std::chrono::seconds(4));
 
