@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "daemon/config/daemon_config.hpp"
+#include "daemon/sim/sim_world.hpp"
 #include "platforms/sim/world/episode_sampler.hpp"
 #include "platforms/sim/world/scene_loader.hpp"
 
@@ -36,10 +37,7 @@ int run_episodes(const EpisodesOptions& options) {
   sampler.seed = options.seed;
   sampler.count = options.count;
   sampler.randomise_robot = false;
-  sampler.robot.height_m = config.platform.sim.height_m;
-  sampler.robot.radius_m = config.platform.sim.radius_m;
-  sampler.robot.camera_height_m = config.camera.geometry.mount.height_m;
-  sampler.robot.camera_pitch_rad = config.camera.geometry.mount.pitch_rad;
+  sampler.robot = sim::configured_robot(config);
   Result<std::vector<sim::Episode>> episodes = sim::sample_episodes(*scene, options.scene, sampler);
   if (!episodes) return fail(episodes.status().message());
   if (Status s = sim::write_episodes(options.out, *episodes); !s) return fail(s.message());

@@ -2,7 +2,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include <charconv>
 #include <cstdio>
 
 #include "daemon/config/daemon_config.hpp"
@@ -17,15 +16,13 @@ namespace robostral {
 namespace {
 
 Result<std::vector<sim::Episode>> episodes_of(const EvalOptions& options) {
-  std::size_t count = 0;
-  const auto* end = options.episodes.data() + options.episodes.size();
-  if (std::from_chars(options.episodes.data(), end, count).ptr != end)
-    return sim::read_episodes(options.episodes);
+  const std::optional<std::size_t> count = sim::episode_count(options.episodes);
+  if (!count) return sim::read_episodes(options.episodes);
   Result<sim::Scene> scene = sim::load_shipped_scene(options.scene);
   if (!scene) return scene.status();
   sim::EpisodeSamplerOptions sampler;
   sampler.seed = options.seed;
-  sampler.count = count;
+  sampler.count = *count;
   return sim::sample_episodes(*scene, options.scene, sampler);
 }
 

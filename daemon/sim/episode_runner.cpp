@@ -6,6 +6,7 @@
 #include "daemon/runtime/make_runtime_policy.hpp"
 #include "daemon/runtime/runtime.hpp"
 #include "daemon/sim/capture_log.hpp"
+#include "daemon/sim/episode_trace.hpp"
 #include "planner/vlm_client.hpp"
 #include "platforms/sim/expert/expert_labeller.hpp"
 #include "platforms/sim/render/scene_renderer.hpp"
@@ -85,8 +86,6 @@ Result<EpisodeResult> run_episode_full(const Episode& episode, const EpisodeRunO
 
   EpisodeResult result;
   result.episode = episode;
-  Timestamp next_sample = clock.now();
-  std::uint64_t last_waypoint = 0;
   SimScheduler scheduler(runtime, clock, options.scheduler);
   // Walls stop the robot: a step that would enter one ends at the contact point.
   robot.set_motion_constraint([&walls, radius](const Pose2& from, const Pose2& to, bool& blocked) {
@@ -94,18 +93,11 @@ Result<EpisodeResult> run_episode_full(const Episode& episode, const EpisodeRunO
     blocked = motion.collided;
     return motion.pose;
   });
+  EpisodeTrace trace(seconds(options.trajectory_step_s), clock.now());
   scheduler.set_before_control([&](Timestamp now) {
-    if (now >= next_sample) {
-      result.trajectory.emplace_back(robot.true_pose().x, robot.true_pose().y);
-      next_sample += seconds(options.trajectory_step_s);
-    }
-    const auto& waypoint = runtime.snapshot().waypoint;
-    if (waypoint && waypoint->seq != last_waypoint) {
-      last_waypoint = waypoint->seq;
-      if (const auto at = captures.at(waypoint->context_time)) {
-        result.waypoints.push_back(at->transform({waypoint->dx_m, waypoint->dy_m}));
-      }
-    }
+    trace.sample(now, robot.true_pose(), result);
+    trace.note_waypoint(
+        runtime.snapshot().waypoint, [&captures](Timestamp t) { return captures.at(t); }, result);
   });
 
   std::unique_ptr<recording::RecordingPart> recorder;

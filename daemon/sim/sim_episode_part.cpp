@@ -98,24 +98,16 @@ void SimEpisodePart::begin_when_ready(Timestamp now, const SimWorldState& state)
   run.finished_before = runtime_.snapshot().episodes_finished;
   run.calls_before = runtime_.planner().counters().calls;
   run.contacts_before = state.contacts;
-  run.next_sample = now;
+  run.trace = EpisodeTrace(kTrajectoryStep, now);
   run.result.episode = episode;
   running_ = std::move(run);
 }
 
 void SimEpisodePart::follow(Timestamp now, const SimWorldState& state) {
   Running& run = *running_;
-  if (now >= run.next_sample) {
-    run.result.trajectory.push_back(state.pose.translation());
-    run.next_sample += kTrajectoryStep;
-  }
-  const std::optional<Waypoint>& waypoint = runtime_.snapshot().waypoint;
-  if (waypoint && waypoint->seq != run.last_waypoint) {
-    run.last_waypoint = waypoint->seq;
-    if (const std::optional<Pose2> at = world_.pose_at_capture(waypoint->context_time)) {
-      run.result.waypoints.push_back(at->transform({waypoint->dx_m, waypoint->dy_m}));
-    }
-  }
+  run.trace.sample(now, state.pose, run.result);
+  run.trace.note_waypoint(
+      runtime_.snapshot().waypoint, [this](Timestamp t) { return world_.pose_at_capture(t); }, run.result);
   const LifecycleState lifecycle = runtime_.state();
   if (lifecycle == LifecycleState::kNavigating) {
     if (now - run.started > seconds(world_.config().time_limit_s)) {

@@ -16,6 +16,7 @@
 #include "daemon/io/io_part.hpp"
 #include "daemon/runtime/runtime.hpp"
 #include "daemon/sim/episode_runner.hpp"
+#include "daemon/sim/episode_trace.hpp"
 #include "daemon/sim/sim_world.hpp"
 #include "drivers/dds/dds_endpoint.hpp"
 
@@ -44,8 +45,7 @@ class SimEpisodePart final : public IoPart {
     std::uint64_t finished_before = 0;  // the runtime's STOP count when it started
     std::uint64_t calls_before = 0;
     std::uint64_t contacts_before = 0;
-    std::uint64_t last_waypoint = 0;
-    Timestamp next_sample = 0;
+    EpisodeTrace trace{0, 0};
     EpisodeResult result;
   };
 

@@ -1,7 +1,6 @@
 #include "daemon/sim/sim_world.hpp"
 
 #include <algorithm>
-#include <charconv>
 
 #include "platforms/sim/render/scene_renderer.hpp"
 #include "platforms/sim/render/sim_camera.hpp"
@@ -14,15 +13,6 @@ namespace {
 
 // Capture times in the planner's image ids are the camera's own, so a few ms is plenty.
 constexpr Duration kCaptureTolerance = millis(5);
-
-EpisodeRobot robot_of(const DaemonConfig& config) {
-  EpisodeRobot robot;
-  robot.height_m = config.platform.sim.height_m;
-  robot.radius_m = config.platform.sim.radius_m;
-  robot.camera_height_m = config.camera.geometry.mount.height_m;
-  robot.camera_pitch_rad = config.camera.geometry.mount.pitch_rad;
-  return robot;
-}
 
 // The rendered camera at the robot's true pose, with the camera faults of the fault topic.
 class WorldCamera final : public Camera {
@@ -61,13 +51,10 @@ class WorldCamera final : public Camera {
 
 Result<std::vector<Episode>> load_episodes(const SimulationConfig& sim, const Scene& scene,
                                            const PathFinder& finder, const EpisodeRobot& robot) {
-  std::size_t count = 0;
-  const char* end = sim.episodes.data() + sim.episodes.size();
-  const bool is_count = !sim.episodes.empty() && std::from_chars(sim.episodes.data(), end, count).ptr == end;
-  if (is_count) {
+  if (const std::optional<std::size_t> count = episode_count(sim.episodes)) {
     EpisodeSamplerOptions options;
     options.seed = static_cast<std::uint64_t>(sim.seed);
-    options.count = count;
+    options.count = *count;
     options.randomise_robot = false;
     options.robot = robot;
     return sample_episodes(scene, sim.scene, options);
@@ -89,6 +76,15 @@ Result<std::vector<Episode>> load_episodes(const SimulationConfig& sim, const Sc
 }
 
 }  // namespace
+
+EpisodeRobot configured_robot(const DaemonConfig& config) {
+  EpisodeRobot robot;
+  robot.height_m = config.platform.sim.height_m;
+  robot.radius_m = config.platform.sim.radius_m;
+  robot.camera_height_m = config.camera.geometry.mount.height_m;
+  robot.camera_pitch_rad = config.camera.geometry.mount.pitch_rad;
+  return robot;
+}
 
 SimWorld::SimWorld(const DaemonConfig& config, Scene scene, CameraModel camera)
     : config_(config.simulation),
@@ -124,7 +120,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(DaemonConfig& config, const C
   if (!camera) return Status(camera.status().code(), "camera.geometry: " + camera.status().message());
   std::unique_ptr<SimWorld> world(new SimWorld(config, std::move(scene).value(), std::move(camera).value()));
 
-  Result<std::vector<Episode>> episodes = load_episodes(sim, world->scene_, world->finder_, robot_of(config));
+  Result<std::vector<Episode>> episodes =
+      load_episodes(sim, world->scene_, world->finder_, configured_robot(config));
   if (!episodes)
     return Status(episodes.status().code(), "simulation.episodes: " + episodes.status().message());
   world->episodes_ = std::move(episodes).value();
@@ -169,10 +166,8 @@ const Episode* SimWorld::find_episode(const std::string& instruction) const {
 }
 
 std::string SimWorld::episodes_source() const {
-  std::size_t count = 0;
-  const char* end = config_.episodes.data() + config_.episodes.size();
-  if (std::from_chars(config_.episodes.data(), end, count).ptr == end) {
-    return std::to_string(count) + " episodes sampled in " + config_.scene + " with seed " +
+  if (const std::optional<std::size_t> count = episode_count(config_.episodes)) {
+    return std::to_string(*count) + " episodes sampled in " + config_.scene + " with seed " +
            std::to_string(config_.seed);
   }
   return "episode file " + config_.episodes;

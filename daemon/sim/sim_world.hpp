@@ -32,6 +32,9 @@ struct CameraFaults {
   std::atomic<bool> gone{false};    // every read fails, as an unplugged camera's would
 };
 
+// The robot the configuration describes, as an episode's robot (platform.sim's shape, camera.mount).
+EpisodeRobot configured_robot(const DaemonConfig& config);
+
 class SimWorld {
  public:
   // Checks the configuration (platform.type sim, camera.source sim), loads the scene and the

@@ -1,6 +1,7 @@
 // Episode files (platforms/sim/world/episode.hpp).
 #include "platforms/sim/world/episode.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -110,6 +111,14 @@ Result<std::vector<Episode>> read_episodes(const std::string& path) {
     out.push_back(std::move(e).value());
   }
   return out;
+}
+
+std::optional<std::size_t> episode_count(const std::string& file_or_count) {
+  std::size_t count = 0;
+  const char* end = file_or_count.data() + file_or_count.size();
+  if (file_or_count.empty() || std::from_chars(file_or_count.data(), end, count).ptr != end)
+    return std::nullopt;
+  return count;
 }
 
 }  // namespace robostral::sim

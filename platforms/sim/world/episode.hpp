@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,8 @@ Result<Episode> parse_episode(const std::string& line, const std::string& where)
 Status write_episodes(const std::string& path, const std::vector<Episode>& episodes);
 // Blank lines and lines starting with '#' are skipped.
 Result<std::vector<Episode>> read_episodes(const std::string& path);
+// Where an episode set is named by an episode file or a number to sample ("6"): the number, or
+// nullopt for a file.
+std::optional<std::size_t> episode_count(const std::string& file_or_count);
 
 }  // namespace robostral::sim
