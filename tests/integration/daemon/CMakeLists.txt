@@ -27,6 +27,7 @@ robostral_test(NAME expert_server_test SOURCES sim/expert_server_test.cpp
                LIBS robostral_sim_harness nlohmann_json::nlohmann_json LABEL integration)
 robostral_test(NAME episode_full_test SOURCES sim/episode_full_test.cpp LIBS robostral_sim_harness
                LABEL integration TIMEOUT 300)
+robostral_test(NAME sim_world_test SOURCES sim/sim_world_test.cpp LIBS robostral_sim_harness LABEL integration)
 robostral_test(NAME episode_report_test SOURCES sim/episode_report_test.cpp
                LIBS robostral_sim_harness nlohmann_json::nlohmann_json OpenCV::imgcodecs LABEL integration TIMEOUT 300)
 
