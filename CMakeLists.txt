@@ -5,12 +5,17 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
-endif()
-
 option(ROBOSTRAL_WERROR "Treat warnings as errors" ON)
 set(ROBOSTRAL_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' (ASan+UBSan) or 'thread'")
+# Sanitized builds default to -O1 with line tables only: the sanitizers' advice, and about half the
+# compile time of RelWithDebInfo on CI's two cores.
+set(CMAKE_C_FLAGS_SANITIZE "-O1 -g1")
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g1")
+if(NOT CMAKE_BUILD_TYPE AND NOT ROBOSTRAL_SANITIZE STREQUAL "")
+  set(CMAKE_BUILD_TYPE Sanitize)
+elseif(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
 
 include(cmake/RobostralOptions.cmake)
 include(cmake/RobostralDependencies.cmake)

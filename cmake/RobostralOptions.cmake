@@ -9,6 +9,11 @@ if(ROBOSTRAL_WERROR)
   target_compile_options(robostral_options INTERFACE -Werror)
 endif()
 
+# GCC's -Wmaybe-uninitialized gives false positives on instrumented code (std::regex, std::function):
+# its manual says so; the unsanitized build keeps the warning.
+if(NOT ROBOSTRAL_SANITIZE STREQUAL "" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(robostral_options INTERFACE -Wno-maybe-uninitialized)
+endif()
 if(ROBOSTRAL_SANITIZE STREQUAL "address")
   target_compile_options(robostral_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                      -fno-sanitize-recover=undefined)
@@ -16,9 +21,22 @@ if(ROBOSTRAL_SANITIZE STREQUAL "address")
 elseif(ROBOSTRAL_SANITIZE STREQUAL "thread")
   target_compile_options(robostral_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
   target_link_options(robostral_options INTERFACE -fsanitize=thread)
+  # The suppressions reach every executable (tests and the daemons the tests start) as an object file:
+  # from a static library the linker would not pull a symbol only the TSan runtime asks for.
+  add_library(robostral_sanitizer_support OBJECT ${CMAKE_CURRENT_LIST_DIR}/tsan_suppressions.cpp)
 elseif(NOT ROBOSTRAL_SANITIZE STREQUAL "")
   message(FATAL_ERROR "ROBOSTRAL_SANITIZE must be '', 'address' or 'thread', not '${ROBOSTRAL_SANITIZE}'")
 endif()
+
+# robostral_executable(name sources...): a program of the project, with the warnings and, in a
+# thread-sanitized build, the suppressions.
+function(robostral_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE robostral_options)
+  if(TARGET robostral_sanitizer_support)
+    target_link_libraries(${name} PRIVATE robostral_sanitizer_support)
+  endif()
+endfunction()
 
 # Third-party headers are included as system headers so their warnings do not break -Werror.
 function(robostral_library name)

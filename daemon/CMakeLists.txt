@@ -10,6 +10,7 @@ robostral_library(robostral_config
     config/policy_section.cpp
     config/controller_section.cpp
     config/dds_section.cpp
+    config/dds_security_section.cpp
     config/dds_platform_sections.cpp
     config/rt_section.cpp
     config/recording_section.cpp
@@ -46,7 +47,7 @@ robostral_library(robostral_replay
 
 robostral_library(robostral_sim_harness
   SOURCES sim/expert_server.cpp sim/episode_runner.cpp sim/episode_report.cpp sim/sim_world.cpp
-          sim/sim_world_platform.cpp sim/sim_episode_part.cpp
+          sim/sim_world_platform.cpp sim/sim_episode_part.cpp sim/faulty_policy.cpp
   PUBLIC robostral_runtime robostral_platforms_sim robostral_platforms_sim_world robostral_platforms_sim_render
          robostral_platforms_sim_expert robostral_recording_part
   PRIVATE PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json OpenCV::imgcodecs)
@@ -62,12 +63,13 @@ robostral_library(robostral_daemon_io
   SOURCES io/daemon_io.cpp io/make_io_parts.cpp
   PUBLIC robostral_runtime robostral_drivers_dds robostral_daemon_api robostral_sim_harness)
 
-add_executable(robostral-navd navd_main.cpp navd.cpp)
-target_link_libraries(robostral-navd PRIVATE robostral_options robostral_daemon_io CLI11::CLI11)
+robostral_executable(robostral-navd navd_main.cpp navd.cpp)
+target_link_libraries(robostral-navd PRIVATE robostral_daemon_io CLI11::CLI11)
 install(TARGETS robostral-navd RUNTIME DESTINATION bin)
 
-add_executable(robostral-nav nav/nav_main.cpp nav/eval_command.cpp nav/episodes_command.cpp nav/replay_command.cpp nav/api_client.cpp
-                             nav/api_commands.cpp)
-target_link_libraries(robostral-nav PRIVATE robostral_options robostral_sim_harness robostral_replay robostral_daemon_api CLI11::CLI11
+robostral_executable(robostral-nav nav/nav_main.cpp nav/eval_command.cpp nav/episodes_command.cpp nav/replay_command.cpp nav/api_client.cpp
+                             nav/api_commands.cpp nav/soak_command.cpp nav/soak_faults.cpp nav/soak_daemon.cpp
+                             nav/soak_report.cpp)
+target_link_libraries(robostral-nav PRIVATE robostral_sim_harness robostral_replay robostral_daemon_api CLI11::CLI11
                                             nlohmann_json::nlohmann_json)
 install(TARGETS robostral-nav RUNTIME DESTINATION bin)

@@ -69,6 +69,8 @@ Result<RuntimeParts> make_parts(const DaemonConfig& config, DdsContext& dds, con
   Result<std::unique_ptr<Policy>> policy = make_runtime_policy(config, parts.platform->capabilities(), clock);
   if (!policy) return policy.status();
   parts.policy = std::move(policy).value();
+  // In simulation the policy can be made to fail on purpose (the fault tests).
+  if (world != nullptr) parts.policy = world->wrap_policy(std::move(parts.policy));
   return parts;
 }
 

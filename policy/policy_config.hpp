@@ -35,7 +35,10 @@ struct GeometricPolicyConfig {
   double turn_in_place_rad = 1.2;       // curvature: a target bearing beyond this turns in place first
   double bearing_gain = 4.0;            // curvature: yaw rate per radian of target bearing (k_alpha)
   double arrival_gain = -1.5;        // curvature: yaw rate per radian of arrival-heading error (k_beta < 0)
-  double max_waypoint_age_s = 30.0;  // a waypoint whose context frame is older than this stops the robot
+  // A waypoint whose context frame is older than this stops the robot. The default outlives one VLM
+  // call that runs to planner.timeout_s (10 s) after planner.min_period_s (2 s), and no more: a robot
+  // among people should not drive far on a view that old.
+  double max_waypoint_age_s = 12.0;
 };
 
 enum class SchedulerKind : std::uint8_t { kDdpm, kDdim };

@@ -1,7 +1,22 @@
 // The policy loop body (policy/policy_loop.hpp).
 #include "policy/policy_loop.hpp"
 
+#include <cmath>
+#include <exception>
+#include <string>
+
 namespace robostral {
+namespace {
+
+bool finite_poses(const ActionChunk& chunk) {
+  for (std::size_t i = 0; i < chunk.count && i < ActionChunk::kMaxPoses; ++i) {
+    const Pose2& p = chunk.poses[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 PolicyLoop::PolicyLoop(Policy& policy, rt::TripleBuffer<Waypoint>& waypoints,
                        rt::TripleBuffer<BaseState>& base_states, const FrameStore* frames,
@@ -41,7 +56,22 @@ void PolicyLoop::step(Timestamp now) {
   }
 
   chunk_.count = 0;
-  Status s = policy_.plan(input, chunk_);
+  Status s;
+  try {
+    s = policy_.plan(input, chunk_);
+  } catch (const std::exception& e) {
+    // The policy thread survives a throwing policy: nothing is published, the chunk being tracked
+    // runs out and the controller brakes (safety rule 2).
+    s = Status(StatusCode::kInternal, std::string("the policy threw: ") + e.what());
+    chunk_.count = 0;
+  } catch (...) {
+    s = Status(StatusCode::kInternal, "the policy threw a non-standard exception");
+    chunk_.count = 0;
+  }
+  if (!finite_poses(chunk_)) {
+    if (s) s = Status(StatusCode::kOutOfRange, "the policy's chunk has a non-finite pose: not published");
+    chunk_.count = 0;
+  }
   if (!s) {
     ++counters_.plan_errors;
     last_error_ = std::move(s);

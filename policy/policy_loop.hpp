@@ -1,7 +1,8 @@
 // The policy thread's loop body: one non-blocking step(now) per 10 Hz tick. Reads the newest
 // waypoint and base state from their mailboxes, keeps the odometry history, looks the frames up in
 // the frame store, plans with the policy and publishes the chunk through the chunk mailbox. Late
-// ticks (a gap of more than one and a half periods since the previous step) are counted. The
+// ticks (a gap of more than one and a half periods since the previous step) are counted. A policy
+// that throws or plans a non-finite pose publishes nothing that tick; it is counted as a plan error. The
 // daemon calls it on absolute deadlines (rt::PeriodicLoop); tests call it in simulated time.
 #pragma once
 
@@ -21,7 +22,7 @@ struct PolicyLoopCounters {
   std::uint64_t late_ticks = 0;        // periods missed between steps
   std::uint64_t published = 0;         // chunks written to the mailbox
   std::uint64_t waiting_for_base = 0;  // ticks with no base state yet (nothing published)
-  std::uint64_t plan_errors = 0;       // ticks whose plan() returned an error
+  std::uint64_t plan_errors = 0;       // ticks whose plan() failed, threw or gave a non-finite chunk
 };
 
 class PolicyLoop {

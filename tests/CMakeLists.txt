@@ -6,8 +6,12 @@ foreach(folder core rt drivers controllers platforms planner policy daemon)
   add_subdirectory(integration/${folder})
 endforeach()
 add_subdirectory(integration/systemd)
-add_subdirectory(vm)
-add_subdirectory(bench)
+# A sanitized build leaves out the benchmarks (its timings mean nothing) and the qemu test (the guest
+# has no sanitizer runtime).
+if(ROBOSTRAL_SANITIZE STREQUAL "")
+  add_subdirectory(vm)
+  add_subdirectory(bench)
+endif()
 
 get_property(tsan_tests GLOBAL PROPERTY ROBOSTRAL_TSAN_TESTS)
 add_custom_target(robostral_tsan_tests)

@@ -48,6 +48,7 @@ DiagnosticsReport make_report(const DiagnosticsFigures& f, const std::string& ha
   latency.values = {{"wake_p50_us", micros(f.control_wake.p50_ns)},
                     {"wake_p90_us", micros(f.control_wake.p90_ns)},
                     {"wake_p99_us", micros(f.control_wake.p99_ns)},
+                    {"wake_p999_us", micros(f.control_wake.p999_ns)},
                     {"wake_max_us", micros(f.control_wake.max_ns)},
                     {"compute_p50_us", micros(f.control_compute.p50_ns)},
                     {"compute_p99_us", micros(f.control_compute.p99_ns)},

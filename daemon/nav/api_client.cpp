@@ -6,6 +6,7 @@
 
 #include "daemon/api/api_topics.hpp"
 #include "daemon/api/ros_api_messages.hpp"
+#include "daemon/config/dds_security_section.hpp"
 #include "drivers/dds/cyclone_xml.hpp"
 #include "drivers/dds/ros_conversions.hpp"
 
@@ -27,11 +28,17 @@ Result<std::unique_ptr<ApiClient>> ApiClient::open(const ApiClientOptions& optio
     config.peers = options.peers;
     config.multicast = false;
   }
+  if (!options.security_file.empty()) {
+    Result<DdsSecurityConfig> security = load_dds_security(options.security_file);
+    if (!security) return Status(security.status().code(), "--security: " + security.status().message());
+    config.security = std::move(security).value();
+  }
   Result<std::unique_ptr<dds::Participant>> participant = dds::Participant::open(config);
   if (!participant) return Status(participant.status().code(), "DDS: " + participant.status().message());
   std::unique_ptr<ApiClient> client(new ApiClient());
   client->participant_ = std::move(participant).value();
   client->timeout_ = seconds(options.timeout_s);
+  client->security_ = config.security.enabled();
   dds::Participant& p = *client->participant_;
   using dds::QosProfile;
   auto instruction =
@@ -59,7 +66,10 @@ std::string ApiClient::no_daemon(const std::string& topic, const std::string& wh
   return "no robostral-navd answered on DDS domain " + std::to_string(domain()) + ": " + what + " on " +
          topic + " within " + std::to_string(static_cast<int>(to_seconds(timeout_))) +
          " s (is the daemon running with dds.enabled on this domain, and can DDS reach it: --domain, "
-         "--loopback, --interface, --peer?)";
+         "--loopback, --interface, --peer?" +
+         (security_ ? " With DDS Security: are this --security certificate and the daemon's signed by the "
+                      "same CA, and do the permissions allow this topic?)"
+                    : " A daemon with dds.security answers only to --security with a valid certificate.)");
 }
 
 template <typename T>

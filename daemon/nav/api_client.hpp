@@ -22,6 +22,7 @@ struct ApiClientOptions {
   bool loopback = false;  // interface lo, no multicast, peer 127.0.0.1 (as the daemon's loopback config)
   std::string interface;  // like dds.interface
   std::vector<std::string> peers;  // like dds.peers (turns multicast off)
+  std::string security_file;       // DDS Security: a YAML file with the keys of dds.security
   double timeout_s = 3.0;          // how long to wait for the daemon
 };
 
@@ -40,6 +41,8 @@ class ApiClient {
   Result<api::DiagnosticsReport> next_diagnostics(Duration timeout);
 
   int domain() const { return participant_->domain_id(); }
+  // For more topics on the same domain (one Participant per domain per process), e.g. the soak's faults.
+  dds::Participant& participant() { return *participant_; }
   Duration timeout() const { return timeout_; }
 
  private:
@@ -50,6 +53,7 @@ class ApiClient {
 
   std::unique_ptr<dds::Participant> participant_;
   Duration timeout_ = 0;
+  bool security_ = false;  // DDS Security on: a silent daemon may be one that refused our certificate
   dds::Writer<dds::msg::String> instruction_;
   dds::Writer<dds::msg::Empty> cancel_;
   dds::Writer<dds::msg::Bool> estop_;

@@ -23,6 +23,10 @@ void add_dds_options(CLI::App* cmd, ApiClientOptions& o) {
   cmd->add_option("--interface", o.interface, "Network interface for DDS (as dds.interface)");
   cmd->add_option("--peer", o.peers, "Unicast discovery peer (repeatable; turns multicast off)");
   cmd->add_option("--timeout", o.timeout_s, "Seconds to wait for the daemon (default 3)");
+  cmd->add_option("--security", o.security_file,
+                  "DDS Security: a YAML file with the keys of dds.security (scripts/dds-security-certs "
+                  "writes one per participant)")
+      ->check(CLI::ExistingFile);
 }
 
 std::string text_of(const json& status, const char* key) {

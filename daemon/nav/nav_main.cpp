@@ -5,6 +5,7 @@
 #include "daemon/nav/episodes_command.hpp"
 #include "daemon/nav/eval_command.hpp"
 #include "daemon/nav/replay_command.hpp"
+#include "daemon/nav/soak_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"robostral-nav: Robostral Navigate command-line tool"};
@@ -48,10 +49,13 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   robostral::nav::ApiCommandOptions api;  // instruct, cancel, estop, release, teleop, status, top
   robostral::nav::add_api_commands(app, api);
+  robostral::nav::SoakOptions soak;
+  CLI::App* soak_cmd = robostral::nav::add_soak_command(app, soak);
   CLI11_PARSE(app, argc, argv);
   if (eval_cmd->parsed()) return robostral::run_eval(eval);
   if (episodes_cmd->parsed()) return robostral::run_episodes(episodes);
   if (replay_cmd->parsed()) return robostral::run_replay(replay);
+  if (soak_cmd->parsed()) return robostral::nav::run_soak(soak);
   if (const int code = robostral::nav::run_api_command(api); code >= 0) return code;
   return 0;
 }

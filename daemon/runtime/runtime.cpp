@@ -108,8 +108,10 @@ void Runtime::teleop(const Twist2& twist) {
 
 void Runtime::camera_step(Timestamp now) {
   if (!camera_loop_) return;
+  const std::uint64_t faults = camera_loop_->counters().faults;
   camera_loop_->step(now);
   io_camera_counters_.write(camera_loop_->counters());
+  if (camera_loop_->counters().faults != faults) io_camera_fault_.write(camera_loop_->last_fault());
 }
 
 void Runtime::planner_step(Timestamp now) {
@@ -150,8 +152,10 @@ void Runtime::forward_waypoints() {
 
 void Runtime::policy_step(Timestamp now) {
   const std::uint64_t published = policy_loop_.counters().published;
+  const std::uint64_t errors = policy_loop_.counters().plan_errors;
   policy_loop_.step(now);
   io_policy_counters_.write(policy_loop_.counters());
+  if (policy_loop_.counters().plan_errors != errors) io_policy_error_.write(policy_loop_.last_error());
   if (policy_loop_.counters().published != published) {
     io_plans_.write(PlannedChunk{policy_loop_.last_chunk(), policy_loop_.last_chunk_origin()});
   }
@@ -165,7 +169,12 @@ void Runtime::follow_control_mode(ControlMode mode, SafetyReason reason) {
   const std::string why(to_string(reason));
   switch (mode) {
     case ControlMode::kEstop: transition(LifecycleState::kEstop, "e-stop: " + why); break;
-    case ControlMode::kFault: transition(LifecycleState::kFault, "fault: " + why); break;
+    case ControlMode::kFault:
+      transition(LifecycleState::kFault, "fault: " + why);
+      // Like an e-stop, a fault ends the episode: after the release the robot waits in idle for a new
+      // instruction instead of driving on with the old plan (safety rule 5: resume only when asked).
+      cancel();
+      break;
     case ControlMode::kIdle:
       if (lifecycle_.state() == LifecycleState::kEstop || lifecycle_.state() == LifecycleState::kFault) {
         transition(LifecycleState::kIdle, "recovered: " + why);
@@ -202,7 +211,19 @@ void Runtime::drain_telemetry() {
   snapshot_.telemetry_drops = mailboxes_.telemetry.drops();
 }
 
-void Runtime::io_step(Timestamp /*now*/) {
+void Runtime::log_policy_errors(Timestamp now) {
+  // The reason, at most once a second while the errors go on (the policy plans at 10 Hz).
+  constexpr Duration kEvery = seconds(1.0);
+  const std::uint64_t errors = snapshot_.policy.plan_errors;
+  if (errors == policy_errors_logged_ || now - policy_error_logged_at_ < kEvery) return;
+  Status error;
+  if (!io_policy_error_.read(error)) return;
+  spdlog::warn("policy: {} plan error(s): {}", errors - policy_errors_logged_, error.message());
+  policy_errors_logged_ = errors;
+  policy_error_logged_at_ = now;
+}
+
+void Runtime::io_step(Timestamp now) {
   drain_telemetry();
   Waypoint waypoint;
   if (io_waypoints_.read(waypoint)) snapshot_.waypoint = waypoint;
@@ -210,6 +231,11 @@ void Runtime::io_step(Timestamp /*now*/) {
   if (io_plans_.read(plan)) snapshot_.plan = plan;
   io_policy_counters_.read(snapshot_.policy);
   io_camera_counters_.read(snapshot_.camera);
+  log_policy_errors(now);
+  if (Status fault; io_camera_fault_.read(fault)) {
+    spdlog::warn("camera: fault ({} so far), no new frames for the planner: {}", snapshot_.camera.faults,
+                 fault.message());
+  }
   const std::uint64_t stops = episodes_stopped_.load(std::memory_order_acquire);
   if (stops != stops_seen_) {
     stops_seen_ = stops;

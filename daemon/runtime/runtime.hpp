@@ -123,6 +123,7 @@ class Runtime {
  private:
   void forward_waypoints();
   void drain_telemetry();
+  void log_policy_errors(Timestamp now);
   void follow_control_mode(ControlMode mode, SafetyReason reason);
   void transition(LifecycleState to, const std::string& reason);
 
@@ -138,6 +139,8 @@ class Runtime {
   // For diagnostics: policy thread → io, camera thread → io.
   rt::TripleBuffer<PolicyLoopCounters> io_policy_counters_;
   rt::TripleBuffer<CameraCounters> io_camera_counters_;
+  rt::TripleBuffer<Status> io_policy_error_;  // policy thread → io: the newest plan error, to log
+  rt::TripleBuffer<Status> io_camera_fault_;  // camera thread → io: why the camera entered its fault
   std::unique_ptr<CameraLoop> camera_loop_;
   planner::Planner planner_;
   PolicyLoop policy_loop_;
@@ -157,6 +160,8 @@ class Runtime {
   RuntimeSnapshot snapshot_;
   std::vector<TelemetryObserver> telemetry_observers_;
   std::uint64_t stops_seen_ = 0;
+  std::uint64_t policy_errors_logged_ = 0;  // plan errors counted when the last one was logged
+  Timestamp policy_error_logged_at_ = 0;
   bool stop_pending_idle_ = false;
 };
 

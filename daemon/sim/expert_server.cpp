@@ -24,6 +24,17 @@ std::string completion(const std::string& content) {
       .dump();
 }
 
+std::string truncated_completion(const std::string& content) {
+  return nlohmann::json{{"id", "chatcmpl-expert"},
+                        {"object", "chat.completion"},
+                        {"model", "robostral-sim-expert"},
+                        {"choices",
+                         {{{"index", 0},
+                           {"message", {{"role", "assistant"}, {"content", content}}},
+                           {"finish_reason", "length"}}}}}
+      .dump();
+}
+
 std::string fixed(double value, int decimals) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.*f", decimals, value);
@@ -101,12 +112,25 @@ ExpertServer::ExpertServer(const ExpertLabeller& labeller, const PlannerConfig& 
       rng_(faults.seed) {}
 
 ExpertServer::~ExpertServer() {
+  const std::lock_guard<std::mutex> lock(lifecycle_mutex_);
+  shut_down();
+}
+
+void ExpertServer::shut_down() {
   if (server_) server_->stop();
   if (thread_.joinable()) thread_.join();
+  server_.reset();
 }
 
 Status ExpertServer::start() {
+  const std::lock_guard<std::mutex> lock(lifecycle_mutex_);
+  return listen();
+}
+
+Status ExpertServer::listen() {
   server_ = std::make_unique<httplib::Server>();
+  // Short keep-alive: stopping (the "down" fault, on the io thread) waits for idle connections.
+  server_->set_keep_alive_timeout(1);
   server_->Post("/v1/chat/completions", [this](const httplib::Request& request, httplib::Response& response) {
     int status = 200;
     const std::string body = handle(request.body, status);
@@ -117,8 +141,20 @@ Status ExpertServer::start() {
     response.set_content(R"({"object":"list","data":[{"id":"robostral-sim-expert","object":"model"}]})",
                          "application/json");
   });
-  port_ = server_->bind_to_any_port("127.0.0.1");
-  if (port_ <= 0) return Status(StatusCode::kUnavailable, "expert server: cannot bind a port on 127.0.0.1");
+  // Back up after a "down" fault: the same port, so the planner's URL stays valid.
+  if (port_ > 0) {
+    if (!server_->bind_to_port("127.0.0.1", port_)) {
+      server_.reset();
+      return Status(StatusCode::kUnavailable,
+                    "expert server: cannot bind 127.0.0.1:" + std::to_string(port_) + " again");
+    }
+  } else {
+    port_ = server_->bind_to_any_port("127.0.0.1");
+    if (port_ <= 0) {
+      server_.reset();
+      return Status(StatusCode::kUnavailable, "expert server: cannot bind a port on 127.0.0.1");
+    }
+  }
   thread_ = std::thread([this] { server_->listen_after_bind(); });
   while (!server_->is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   return Status::ok();
@@ -197,9 +233,21 @@ Result<std::string> ExpertServer::answer(Timestamp capture_time, cv::Size sent, 
   return Status(StatusCode::kInternal, "unknown output format");
 }
 
-void ExpertServer::set_faults(const ExpertFaults& faults) {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  faults_ = faults;
+Status ExpertServer::set_faults(const ExpertFaults& faults) {
+  const std::lock_guard<std::mutex> lifecycle(lifecycle_mutex_);
+  bool was_down = false;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    was_down = faults_.down;
+    faults_ = faults;
+  }
+  if (faults.down == was_down) return Status::ok();
+  if (faults.down) {
+    // Stopping closes the listening socket and ends the open (keep-alive) connections.
+    shut_down();
+    return Status::ok();
+  }
+  return listen();
 }
 
 ExpertFaults ExpertServer::faults() const {
@@ -210,6 +258,8 @@ ExpertFaults ExpertServer::faults() const {
 std::string ExpertServer::handle(const std::string& body, int& http_status) {
   const double latency_s = faults().latency_s;
   if (latency_s > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(latency_s));
+  bool truncate = false;
+  bool truncate_body = false;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     ++counters_.requests;
@@ -222,6 +272,12 @@ std::string ExpertServer::handle(const std::string& body, int& http_status) {
     if (coin(rng_) < faults_.garbage_rate) {
       ++counters_.injected_faults;
       return completion("I think the robot should probably go somewhere nice.");
+    }
+    // Drawn only when asked for, so that the other faults' draws stay as they were.
+    truncate = faults_.truncated_rate > 0.0 && coin(rng_) < faults_.truncated_rate;
+    if (truncate) {
+      ++counters_.injected_faults;
+      truncate_body = coin(rng_) < 0.5;
     }
   }
   nlohmann::json request;
@@ -247,7 +303,13 @@ std::string ExpertServer::handle(const std::string& body, int& http_status) {
     http_status = 500;
     return nlohmann::json{{"error", {{"message", content.status().message()}}}}.dump();
   }
-  return completion(*content);
+  if (!truncate) return completion(*content);
+  // As a model stopped by its token limit (finish_reason "length"), or a connection cut mid-body.
+  if (truncate_body) {
+    const std::string full = completion(*content);
+    return full.substr(0, full.size() / 2);
+  }
+  return truncated_completion(content->substr(0, content->size() / 2));
 }
 
 }  // namespace robostral::sim

@@ -33,6 +33,10 @@ struct ExpertFaults {
   double latency_s = 0.0;     // added before every answer (real time)
   double garbage_rate = 0.0;  // fraction of answers replaced by text no parser accepts
   double error_rate = 0.0;    // fraction of requests answered with HTTP 503
+  // Fraction of answers cut off: half of them mid-text (the model's content, finish_reason
+  // "length"), half mid-JSON (the HTTP body itself ends early).
+  double truncated_rate = 0.0;
+  bool down = false;  // the server is not listening: connections are refused, open ones dropped
   std::uint32_t seed = 1;
 };
 
@@ -64,8 +68,9 @@ class ExpertServer {
   // The episode: the goal (scene frame) and the robot's camera.
   void set_episode(const Eigen::Vector2d& goal, const CameraModel& camera);
   ExpertCounters counters() const;
-  // Faults can change while the server runs (the daemon's fault injection).
-  void set_faults(const ExpertFaults& faults);
+  // Faults can change while the server runs (the daemon's fault injection). Going down stops the
+  // server (waiting for answers in progress); coming back up listens on the same port again.
+  Status set_faults(const ExpertFaults& faults);
   ExpertFaults faults() const;
 
   // The answer text (the model's "content") for an image captured at `capture_time` whose sent size
@@ -74,11 +79,15 @@ class ExpertServer {
 
  private:
   std::string handle(const std::string& body, int& http_status);
+  // Starts listening (on port_ when it is set, else an ephemeral port) / stops; lifecycle_mutex_ held.
+  Status listen();
+  void shut_down();
 
   const ExpertLabeller& labeller_;
   PlannerConfig planner_;
   PoseAt pose_at_;
   ExpertFaults faults_;
+  std::mutex lifecycle_mutex_;  // start, set_faults (down) and the destructor
   std::unique_ptr<httplib::Server> server_;
   std::thread thread_;
   int port_ = 0;

@@ -167,7 +167,8 @@ void SimEpisodePart::take_faults() {
     if (Status s = inject(command); !s) {
       spdlog::warn("simulation: fault '{}' refused: {}", command, s.message());
     } else {
-      spdlog::warn("simulation: fault injected: {}", command);
+      // With the daemon's monotonic time: the fault tests measure from it in the recording's clock.
+      spdlog::warn("simulation: fault injected: {} (monotonic {} ns)", command, monotonic_now());
     }
   });
 }
@@ -185,18 +186,25 @@ Status SimEpisodePart::inject(const std::string& command) {
     world_.platform().request(request_);
     return Status::ok();
   }
-  if (kind == "vlm_latency" || kind == "vlm_errors" || kind == "vlm_garbage") {
+  if (kind == "vlm_latency" || kind == "vlm_errors" || kind == "vlm_garbage" || kind == "vlm_truncated") {
     Result<double> x = parse_number(value, 0.0, kind == "vlm_latency" ? 60.0 : 1.0);
     if (!x) return x.status();
     ExpertFaults expert = world_.expert().faults();
-    (kind == "vlm_latency"  ? expert.latency_s
-     : kind == "vlm_errors" ? expert.error_rate
-                            : expert.garbage_rate) = *x;
-    world_.expert().set_faults(expert);
+    (kind == "vlm_latency"   ? expert.latency_s
+     : kind == "vlm_errors"  ? expert.error_rate
+     : kind == "vlm_garbage" ? expert.garbage_rate
+                             : expert.truncated_rate) = *x;
+    return world_.expert().set_faults(expert);
+  }
+  if (kind == "policy_late") {
+    Result<double> late_s = parse_number(value, 0.0, 60.0);
+    if (!late_s) return late_s.status();
+    world_.policy_faults().late.store(seconds(*late_s));
     return Status::ok();
   }
   // The rest are switched on and off.
-  if (kind != "feedback_stop" && kind != "write_fail" && kind != "camera_freeze" && kind != "camera_gone") {
+  if (kind != "feedback_stop" && kind != "write_fail" && kind != "camera_freeze" && kind != "camera_gone" &&
+      kind != "vlm_down" && kind != "policy_nan" && kind != "policy_throw") {
     return Status(StatusCode::kInvalidArgument, "unknown fault '" + kind + "'");
   }
   Result<bool> on = parse_switch(value);
@@ -205,6 +213,14 @@ Status SimEpisodePart::inject(const std::string& command) {
     world_.camera_faults().frozen.store(*on);
   } else if (kind == "camera_gone") {
     world_.camera_faults().gone.store(*on);
+  } else if (kind == "policy_nan") {
+    world_.policy_faults().nan.store(*on);
+  } else if (kind == "policy_throw") {
+    world_.policy_faults().throws.store(*on);
+  } else if (kind == "vlm_down") {
+    ExpertFaults expert = world_.expert().faults();
+    expert.down = *on;
+    return world_.expert().set_faults(expert);
   } else {
     (kind == "feedback_stop" ? request_.feedback_stopped : request_.write_failing) = *on;
     world_.platform().request(request_);

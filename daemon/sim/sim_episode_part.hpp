@@ -5,7 +5,9 @@
 // fault, time limit) it computes the metrics and writes the episode's JSON line and map.
 // It also takes injected faults from /robostral/sim/fault (std_msgs/String), for the fault tests:
 //   control_stall SECONDS | feedback_stop on|off | write_fail on|off | camera_freeze on|off |
-//   camera_gone on|off | vlm_latency SECONDS | vlm_errors RATE | vlm_garbage RATE
+//   camera_gone on|off | vlm_latency SECONDS | vlm_errors RATE | vlm_garbage RATE |
+//   vlm_truncated RATE | vlm_down on|off | policy_nan on|off | policy_throw on|off | policy_late SECONDS
+// (docs/faults.md says what the robot does under each).
 #pragma once
 
 #include <Eigen/Core>

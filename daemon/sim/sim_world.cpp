@@ -177,4 +177,8 @@ std::optional<Pose2> SimWorld::pose_at_capture(Timestamp capture_time) const {
   return captures_.at(capture_time, kCaptureTolerance);
 }
 
+std::unique_ptr<Policy> SimWorld::wrap_policy(std::unique_ptr<Policy> policy) const {
+  return std::make_unique<FaultyPolicy>(std::move(policy), policy_faults_);
+}
+
 }  // namespace robostral::sim

@@ -16,6 +16,7 @@
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/sim/capture_log.hpp"
 #include "daemon/sim/expert_server.hpp"
+#include "daemon/sim/faulty_policy.hpp"
 #include "daemon/sim/sim_world_platform.hpp"
 #include "drivers/camera/camera.hpp"
 #include "platforms/sim/expert/expert_labeller.hpp"
@@ -60,6 +61,10 @@ class SimWorld {
   ExpertServer& expert() { return *expert_; }
   const CameraModel& camera_model() const { return camera_model_; }
   CameraFaults& camera_faults() { return camera_faults_; }
+  // The runtime's policy wrapped so that policy faults can be injected (policy_faults()); the
+  // runtime owns the result and must be destroyed before this world.
+  std::unique_ptr<Policy> wrap_policy(std::unique_ptr<Policy> policy) const;
+  PolicyFaults& policy_faults() { return policy_faults_; }
   // The true pose at a frame's capture (nearest within a few milliseconds).
   std::optional<Pose2> pose_at_capture(Timestamp capture_time) const;
 
@@ -75,6 +80,7 @@ class SimWorld {
   std::vector<Episode> episodes_;
   CaptureLog captures_;
   CameraFaults camera_faults_;
+  PolicyFaults policy_faults_;
   std::unique_ptr<ExpertServer> expert_;
   std::unique_ptr<SimWorldPlatform> platform_owner_;
   SimWorldPlatform* platform_ = nullptr;

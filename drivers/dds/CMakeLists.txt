@@ -29,6 +29,7 @@ set_target_properties(robostral_drivers_dds_messages PROPERTIES POSITION_INDEPEN
 
 robostral_library(robostral_drivers_dds
   SOURCES
+    cyclone_security.cpp
     cyclone_xml.cpp
     dds_call_counter.cpp
     dds_endpoint.cpp
@@ -36,3 +37,15 @@ robostral_library(robostral_drivers_dds
     dds_participant.cpp
     dds_qos.cpp
   PUBLIC robostral_core robostral_drivers_dds_messages CycloneDDS::ddsc Threads::Threads)
+
+# The DDS Security plugins: Debian ships them in <libdir>/libddsc0debian, off the library path, an
+# upstream install next to libddsc. dds.security.plugin_dir overrides the folder found here.
+find_library(ROBOSTRAL_DDS_SECURITY_AUTH_LIBRARY NAMES dds_security_auth PATH_SUFFIXES libddsc0debian)
+set(robostral_dds_security_plugin_dir "")
+if(ROBOSTRAL_DDS_SECURITY_AUTH_LIBRARY)
+  get_filename_component(robostral_dds_security_plugin_dir "${ROBOSTRAL_DDS_SECURITY_AUTH_LIBRARY}" DIRECTORY)
+else()
+  message(STATUS "Cyclone DDS Security plugins not found: dds.security needs dds.security.plugin_dir")
+endif()
+target_compile_definitions(robostral_drivers_dds
+  PRIVATE ROBOSTRAL_DDS_SECURITY_PLUGIN_DIR="${robostral_dds_security_plugin_dir}")

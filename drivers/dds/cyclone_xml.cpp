@@ -3,12 +3,16 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "drivers/dds/cyclone_security.hpp"
+
 namespace robostral::dds {
 namespace {
 
 constexpr int kMaxDomainId = 232;  // the largest id whose RTPS ports stay below 65536
 
-std::string escape(std::string_view text) {
+}  // namespace
+
+std::string xml_escape(std::string_view text) {
   std::string out;
   for (char c : text) {
     switch (c) {
@@ -23,8 +27,6 @@ std::string escape(std::string_view text) {
   return out;
 }
 
-}  // namespace
-
 int resolve_domain_id(int configured) {
   if (configured >= 0) return configured <= kMaxDomainId ? configured : -1;
   const char* env = std::getenv("ROS_DOMAIN_ID");
@@ -38,15 +40,16 @@ int resolve_domain_id(int configured) {
 std::string cyclone_xml(const DdsConfig& config) {
   std::string xml = "<CycloneDDS><Domain id=\"any\"><General>";
   if (!config.interface.empty()) {
-    xml += "<Interfaces><NetworkInterface name=\"" + escape(config.interface) + "\"/></Interfaces>";
+    xml += "<Interfaces><NetworkInterface name=\"" + xml_escape(config.interface) + "\"/></Interfaces>";
   }
   if (!config.multicast) xml += "<AllowMulticast>false</AllowMulticast>";
   xml += "</General>";
   if (!config.peers.empty()) {
     xml += "<Discovery><ParticipantIndex>auto</ParticipantIndex><Peers>";
-    for (const std::string& peer : config.peers) xml += "<Peer address=\"" + escape(peer) + "\"/>";
+    for (const std::string& peer : config.peers) xml += "<Peer address=\"" + xml_escape(peer) + "\"/>";
     xml += "</Peers></Discovery>";
   }
+  if (config.security.enabled()) xml += security_xml(config.security);
   xml += "</Domain></CycloneDDS>";
   return xml;
 }

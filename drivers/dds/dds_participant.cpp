@@ -1,5 +1,6 @@
 #include "drivers/dds/dds_participant.hpp"
 
+#include "drivers/dds/cyclone_security.hpp"
 #include "drivers/dds/cyclone_xml.hpp"
 
 namespace robostral::dds {
@@ -15,6 +16,9 @@ Result<std::unique_ptr<Participant>> Participant::open(const DdsConfig& config) 
         StatusCode::kInvalidArgument,
         "dds.domain_id: " + std::to_string(config.domain_id) +
             " (or ROS_DOMAIN_ID) is not a DDS domain id in 0..232; set dds.domain_id or fix ROS_DOMAIN_ID");
+  }
+  if (config.security.enabled()) {
+    if (Status s = check_security_plugins(config.security); !s) return s;
   }
   const std::string xml = cyclone_xml(config);
   const dds_entity_t domain = dds_create_domain(static_cast<dds_domainid_t>(domain_id), xml.c_str());
@@ -32,6 +36,19 @@ Result<std::unique_ptr<Participant>> Participant::open(const DdsConfig& config) 
   }
   const dds_entity_t participant =
       dds_create_participant(static_cast<dds_domainid_t>(domain_id), nullptr, nullptr);
+  if (participant < 0 && config.security.enabled()) {
+    dds_delete(domain);
+    // Cyclone's own log line (stderr) says which check failed; the return code does not.
+    return Status(
+        StatusCode::kInvalidArgument,
+        dds_error(
+            ("DDS Security refused this participant on DDS domain " + std::to_string(domain_id)).c_str(),
+            participant) +
+            "; check dds.security: the certificate must be signed by identity_ca and match "
+            "private_key, governance and permissions signed by permissions_ca, the permissions' "
+            "subject_name equal to the certificate's subject, all still valid and covering this "
+            "domain (scripts/dds-security-certs makes a consistent set)");
+  }
   if (participant < 0) {
     dds_delete(domain);
     return Status(

@@ -1,5 +1,6 @@
 // The DDS participant: one per domain and process. It creates the Cyclone domain from DdsConfig
-// (interface, multicast, peers) and owns every entity created under it; deleting it deletes them.
+// (interface, multicast, peers, DDS Security) and owns every entity created under it; deleting it
+// deletes them.
 #pragma once
 
 #include <dds/dds.h>
@@ -16,7 +17,8 @@ class Participant {
  public:
   // Creates the domain (with the configuration XML) and the participant. Fails when the domain id
   // is unusable, when this process already created that domain, or when Cyclone refuses the
-  // configuration (an interface that does not exist, for instance).
+  // configuration (an interface that does not exist, for instance), or, with config.security, when
+  // the security plugins are missing or refuse the participant's certificate or permissions.
   static Result<std::unique_ptr<Participant>> open(const DdsConfig& config);
 
   ~Participant();

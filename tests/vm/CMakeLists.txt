@@ -2,8 +2,8 @@
 # SocketCAN against Debian's kernel: scripts/vm-test boots it, tests/vm/socketcan_in_guest.sh runs
 # socketcan_vm_test there (vcan0, candump recording). The binary is not a ctest of its own: outside
 # the VM its tests skip.
-add_executable(socketcan_vm_test socketcan_vm_test.cpp)
-target_link_libraries(socketcan_vm_test PRIVATE robostral_options robostral_drivers_can
+robostral_executable(socketcan_vm_test socketcan_vm_test.cpp)
+target_link_libraries(socketcan_vm_test PRIVATE robostral_drivers_can
                       robostral_platforms_odrive_diff GTest::gtest GTest::gtest_main)
 add_test(NAME vm.socketcan
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/vm-test --work ${CMAKE_BINARY_DIR}/vm --timeout 540 --

@@ -56,3 +56,19 @@ robostral_test(NAME secrets_test SOURCES secrets_test.cpp
                LABEL integration TIMEOUT 180)
 target_compile_definitions(secrets_test PRIVATE ROBOSTRAL_NAVD="$<TARGET_FILE:robostral-navd>")
 add_dependencies(secrets_test robostral-navd)
+
+# `robostral-nav soak`: a short soak passes with a full report; a daemon killed mid-soak fails it.
+robostral_test(NAME soak_test SOURCES soak_test.cpp LIBS nlohmann_json::nlohmann_json
+               LABEL integration TIMEOUT 400)
+target_compile_definitions(soak_test PRIVATE ROBOSTRAL_NAV="$<TARGET_FILE:robostral-nav>")
+add_dependencies(soak_test robostral-navd robostral-nav)
+
+# The fault matrix (docs/faults.md): one daemon in simulation per fault, DDS domains 200-213.
+robostral_test(NAME fault_matrix_test SOURCES fault_matrix_test.cpp
+               LIBS robostral_platforms_sim_world robostral_drivers_dds robostral_recording nlohmann_json::nlohmann_json
+               LABEL integration TIMEOUT 300)
+target_compile_definitions(fault_matrix_test PRIVATE ROBOSTRAL_NAVD="$<TARGET_FILE:robostral-navd>"
+                                                     ROBOSTRAL_NAV="$<TARGET_FILE:robostral-nav>")
+add_dependencies(fault_matrix_test robostral-navd robostral-nav)
+
+include(security/security.cmake)  # DDS Security (scripts/dds-security-certs), domains 225..230

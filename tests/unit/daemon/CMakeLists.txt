@@ -19,3 +19,5 @@ robostral_test(NAME api_section_test SOURCES config/api_section_test.cpp LIBS ro
 robostral_test(NAME mcap_reader_test SOURCES recording/mcap_reader_test.cpp LIBS robostral_recording LABEL unit)
 robostral_test(NAME recording_section_test SOURCES config/recording_section_test.cpp LIBS robostral_config
                LABEL unit)
+robostral_test(NAME dds_security_section_test SOURCES config/dds_security_section_test.cpp LIBS robostral_config
+               LABEL unit)

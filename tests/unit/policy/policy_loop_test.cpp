@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
+
 #include "policy/fallback_policy.hpp"
 #include "policy_test_support.hpp"
 
@@ -137,6 +140,42 @@ TEST(PolicyLoop, AnUnplaceableWaypointStillPublishesAStopChunk) {
   EXPECT_NEAR(step_twist(chunk, chunk.count - 1).vx, 0.0, 1e-12);
   EXPECT_EQ(rig.loop.counters().plan_errors, 1u);
   EXPECT_NE(rig.loop.last_error().message().find("odometry history"), std::string::npos);
+}
+
+// A policy that misbehaves as a broken denoiser would: throws, or fills its chunk with NaN.
+class BrokenPolicy : public Policy {
+ public:
+  bool throws = false;
+  Status plan(const PolicyInput& input, ActionChunk& out) override {
+    if (throws) throw std::runtime_error("denoiser exploded");
+    out.t0 = input.now;
+    out.dt = millis(100);
+    out.count = 10;
+    for (std::size_t i = 0; i < out.count; ++i) out.poses[i] = Pose2{std::nan(""), 0.0, 0.0};
+    return Status::ok();
+  }
+};
+
+TEST(PolicyLoop, AThrowingOrNonFinitePolicyPublishesNothingAndIsCountedWithItsReason) {
+  rt::TripleBuffer<Waypoint> waypoints;
+  rt::TripleBuffer<BaseState> bases;
+  rt::TripleBuffer<ActionChunk> chunks;
+  BrokenPolicy policy;
+  PolicyLoop loop{policy, waypoints, bases, nullptr, chunks, kPeriod};
+  BaseState base;
+  bases.write(base);
+  loop.step(0);
+  ActionChunk chunk;
+  EXPECT_FALSE(chunks.read(chunk));
+  EXPECT_EQ(loop.counters().plan_errors, 1u);
+  EXPECT_NE(loop.last_error().message().find("non-finite"), std::string::npos) << loop.last_error().message();
+  policy.throws = true;
+  loop.step(kPeriod);
+  EXPECT_FALSE(chunks.read(chunk));
+  EXPECT_EQ(loop.counters().plan_errors, 2u);
+  EXPECT_EQ(loop.counters().published, 0u);
+  EXPECT_NE(loop.last_error().message().find("denoiser exploded"), std::string::npos)
+      << loop.last_error().message();
 }
 
 }  // namespace

@@ -126,5 +126,52 @@ TEST_F(ExpertServerTest, ServesTheChatApiAndRefusesUnknownImages) {
   EXPECT_EQ(server.counters().requests, 2U);
 }
 
+TEST_F(ExpertServerTest, GoesDownAndComesBackOnTheSamePortAndTruncatesAnswersOnRequest) {
+  PlannerConfig config;
+  const Pose2 at_goal{7.5, 5.0, 0.0};
+  ExpertServer server(*labeller_, config, [&](Timestamp) { return std::optional<Pose2>(at_goal); });
+  server.set_episode({7.6, 5.0}, *camera_);
+  ASSERT_TRUE(server.start());
+  const std::string url = server.url();
+  config.url = url;
+  config.max_retries = 0;
+  config.connect_timeout_s = 1.0;
+  config.timeout_s = 2.0;
+  Result<std::unique_ptr<planner::VlmClient>> client = planner::VlmClient::create(config);
+  ASSERT_TRUE(client) << client.status().message();
+  const std::string request = nlohmann::json{{"model", "m"},
+                                             {"messages",
+                                              {{{"role", "user"},
+                                                {"content",
+                                                 {{{"type", "image_url"},
+                                                   {"uuid", "cam0/42"},
+                                                   {"image_url", {{"url", "data:image/jpeg;base64,"}}}}}}}}}}
+                                  .dump();
+  std::atomic<bool> cancel{false};
+  ASSERT_TRUE((*client)->complete(request, cancel));
+
+  ExpertFaults faults = server.faults();
+  faults.down = true;
+  ASSERT_TRUE(server.set_faults(faults));
+  EXPECT_FALSE((*client)->complete(request, cancel)) << "a stopped server still answered";
+  faults.down = false;
+  ASSERT_TRUE(server.set_faults(faults));
+  EXPECT_EQ(server.url(), url);
+  ASSERT_TRUE((*client)->complete(request, cancel));
+
+  // Every answer cut: either the model's text (finish_reason "length") or the body mid-JSON.
+  faults.truncated_rate = 1.0;
+  ASSERT_TRUE(server.set_faults(faults));
+  for (int i = 0; i < 6; ++i) {
+    Result<std::string> reply = (*client)->complete(request, cancel);
+    if (!reply) continue;  // the cut body: not a complete response
+    const nlohmann::json body = nlohmann::json::parse(*reply, nullptr, false);
+    if (body.is_discarded()) continue;
+    EXPECT_EQ(body["choices"][0]["finish_reason"], "length") << *reply;
+    EXPECT_NE(body["choices"][0]["message"]["content"], R"({"action":"stop"})") << *reply;
+  }
+  EXPECT_EQ(server.counters().injected_faults, 6U);
+}
+
 }  // namespace
 }  // namespace robostral::sim
