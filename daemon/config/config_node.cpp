@@ -1,6 +1,7 @@
 #include "daemon/config/config_node.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 namespace robostral::config {
@@ -216,6 +217,34 @@ void ConfigNode::finish() const {
     for (const std::string& name : used_) known += (known.empty() ? "" : ", ") + name;
     fail_at(entry.first, key, "unknown key (this section takes: " + known + ")");
   }
+}
+
+Status read_document(const std::string& yaml_text, const std::string& source_name,
+                     const std::function<void(ConfigNode& root)>& read) {
+  try {
+    ConfigNode root(YAML::Load(yaml_text), std::make_shared<const std::string>(source_name), "");
+    read(root);
+    root.finish();
+    return Status::ok();
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's own message repeats the position; keep only its description.
+    return Status(StatusCode::kParseError, source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                               std::to_string(e.mark.column + 1) +
+                                               ": invalid YAML: " + e.msg);
+  } catch (const ConfigError& e) {
+    return Status(StatusCode::kInvalidArgument, e.what());
+  }
+}
+
+Result<std::string> read_file(const std::string& path, std::string_view what) {
+  std::ifstream in(path);
+  if (!in) {
+    return Status(StatusCode::kNotFound,
+                  path + ": cannot open " + std::string(what) + " (does it exist and is it readable?)");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace robostral::config

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <initializer_list>
 #include <limits>
 #include <memory>
@@ -14,6 +15,8 @@
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "core/status.hpp"
 
 namespace robostral::config {
 
@@ -90,5 +93,13 @@ class ConfigNode {
   std::string path_;
   std::set<std::string, std::less<>> used_;
 };
+
+// Runs `read` on the document's top-level mapping, then refuses the keys it did not read. A YAML syntax
+// error or a ConfigError becomes a Status that names the file (source_name), line and key.
+Status read_document(const std::string& yaml_text, const std::string& source_name,
+                     const std::function<void(ConfigNode& root)>& read);
+
+// The text of the file at path; kNotFound names it and what it should hold when it cannot be read.
+Result<std::string> read_file(const std::string& path, std::string_view what);
 
 }  // namespace robostral::config

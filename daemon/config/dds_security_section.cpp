@@ -2,8 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <memory>
-#include <sstream>
 
 namespace robostral::config {
 namespace {
@@ -95,26 +93,13 @@ void read_dds_security(ConfigNode& node, DdsSecurityConfig& out) {
 namespace robostral {
 
 Result<DdsSecurityConfig> load_dds_security(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    return Status(StatusCode::kNotFound,
-                  path + ": cannot open the DDS Security file (does it exist and is it readable?)");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    config::ConfigNode root(YAML::Load(text.str()), std::make_shared<const std::string>(path), "");
-    DdsSecurityConfig out;
-    config::read_dds_security(root, out);
-    root.finish();
-    return out;
-  } catch (const YAML::Exception& e) {
-    return Status(StatusCode::kParseError, path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                                               std::to_string(e.mark.column + 1) +
-                                               ": invalid YAML: " + e.msg);
-  } catch (const config::ConfigError& e) {
-    return Status(StatusCode::kInvalidArgument, e.what());
-  }
+  Result<std::string> text = config::read_file(path, "the DDS Security file");
+  if (!text) return text.status();
+  DdsSecurityConfig out;
+  Status read = config::read_document(
+      *text, path, [&out](config::ConfigNode& root) { config::read_dds_security(root, out); });
+  if (!read) return read;
+  return out;
 }
 
 }  // namespace robostral

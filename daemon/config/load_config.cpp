@@ -1,7 +1,3 @@
-#include <fstream>
-#include <memory>
-#include <sstream>
-
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/config/sections.hpp"
 
@@ -19,11 +15,8 @@ void read_section(config::ConfigNode& root, std::string_view key, Section& out,
 }  // namespace
 
 Result<DaemonConfig> parse_config(const std::string& yaml_text, const std::string& source_name) {
-  auto file = std::make_shared<const std::string>(source_name);
-  try {
-    YAML::Node document = YAML::Load(yaml_text);
-    config::ConfigNode root(document, file, "");
-    DaemonConfig out;
+  DaemonConfig out;
+  Status read = config::read_document(yaml_text, source_name, [&out](config::ConfigNode& root) {
     read_section(root, "platform", out.platform, config::read_platform);
     read_section(root, "camera", out.camera, config::read_camera);
     read_section(root, "planner", out.planner, config::read_planner);
@@ -34,28 +27,16 @@ Result<DaemonConfig> parse_config(const std::string& yaml_text, const std::strin
     read_section(root, "recording", out.recording, config::read_recording);
     read_section(root, "api", out.api, config::read_api);
     read_section(root, "simulation", out.simulation, config::read_simulation);
-    root.finish();
-    config::resolve_camera_topic(out.platform, out.camera);
-    return out;
-  } catch (const YAML::Exception& e) {
-    // yaml-cpp's own message repeats the position; keep only its description.
-    return Status(StatusCode::kParseError, source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                                               std::to_string(e.mark.column + 1) +
-                                               ": invalid YAML: " + e.msg);
-  } catch (const config::ConfigError& e) {
-    return Status(StatusCode::kInvalidArgument, e.what());
-  }
+  });
+  if (!read) return read;
+  config::resolve_camera_topic(out.platform, out.camera);
+  return out;
 }
 
 Result<DaemonConfig> load_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    return Status(StatusCode::kNotFound,
-                  path + ": cannot open configuration file (does it exist and is it readable?)");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_config(text.str(), path);
+  Result<std::string> text = config::read_file(path, "configuration file");
+  if (!text) return text.status();
+  return parse_config(*text, path);
 }
 
 }  // namespace robostral

@@ -13,25 +13,15 @@
 namespace robostral::sim {
 namespace {
 
-std::string completion(const std::string& content) {
+// finish_reason "length" is how an OpenAI server says the answer was cut at the token limit.
+std::string completion(const std::string& content, const char* finish_reason = "stop") {
   return nlohmann::json{{"id", "chatcmpl-expert"},
                         {"object", "chat.completion"},
                         {"model", "robostral-sim-expert"},
                         {"choices",
                          {{{"index", 0},
                            {"message", {{"role", "assistant"}, {"content", content}}},
-                           {"finish_reason", "stop"}}}}}
-      .dump();
-}
-
-std::string truncated_completion(const std::string& content) {
-  return nlohmann::json{{"id", "chatcmpl-expert"},
-                        {"object", "chat.completion"},
-                        {"model", "robostral-sim-expert"},
-                        {"choices",
-                         {{{"index", 0},
-                           {"message", {{"role", "assistant"}, {"content", content}}},
-                           {"finish_reason", "length"}}}}}
+                           {"finish_reason", finish_reason}}}}}
       .dump();
 }
 
@@ -309,7 +299,7 @@ std::string ExpertServer::handle(const std::string& body, int& http_status) {
     const std::string full = completion(*content);
     return full.substr(0, full.size() / 2);
   }
-  return truncated_completion(content->substr(0, content->size() / 2));
+  return completion(content->substr(0, content->size() / 2), "length");
 }
 
 }  // namespace robostral::sim
