@@ -20,7 +20,7 @@
 #include "daemon/api/api_topics.hpp"
 #include "drivers/dds/cyclone_xml.hpp"
 #include "drivers/dds/dds_endpoint.hpp"
-#include "platforms/sim/world/episode.hpp"
+#include "tests/integration/daemon/apartment_episode.hpp"
 #include "tests/integration/daemon/command_trace.hpp"
 #include "tests/integration/daemon/navd_process.hpp"
 
@@ -29,7 +29,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kInstruction = "Walk past the coffee table to the orange painting.";
 constexpr Duration kControlPeriod = millis(10);  // rt.control at its default 100 Hz
 
 // The timing the bounds below are made of, as the test configuration sets it.
@@ -137,12 +136,7 @@ class FaultMatrix : public ::testing::TestWithParam<FaultCase> {
     dir_ = fs::path(::testing::TempDir()) / ("fault-matrix-" + c.name + "-" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "recording");
-    sim::Episode episode;
-    episode.scene = "apartment";
-    episode.start = Pose2{1.0, 3.0, 0.0};
-    episode.goal = {5.0, 3.5};
-    episode.instruction = kInstruction;
-    ASSERT_TRUE(sim::write_episodes((dir_ / "episodes.jsonl").string(), {episode}).is_ok());
+    ASSERT_TRUE(testing::write_apartment_episode((dir_ / "episodes.jsonl").string()).is_ok());
     const fs::path config = dir_ / "navd.yaml";
     std::ofstream(config) << "platform: {type: sim, name: sim-bot}\n"
                           << "camera: {source: sim, fps: 10}\n"
@@ -222,7 +216,8 @@ TEST_P(FaultMatrix, StopsWithinItsBoundWithinTheLimitsSaysWhyAndRecovers) {
   };
 
   // Driving an episode.
-  const std::string instruct = nav_command(c.domain, std::string("instruct \"") + kInstruction + "\"");
+  const std::string instruct =
+      nav_command(c.domain, std::string("instruct \"") + testing::kApartmentInstruction + "\"");
   testing::CommandRun run = testing::run_command(instruct);
   ASSERT_EQ(run.code, 0) << run.output << navd_.log();
   ASSERT_TRUE(wait_moving(std::chrono::seconds(60))) << "the robot never moved\n" << navd_.log();

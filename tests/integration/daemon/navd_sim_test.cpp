@@ -14,7 +14,7 @@
 #include "core/time.hpp"
 #include "drivers/dds/cyclone_xml.hpp"
 #include "drivers/dds/dds_endpoint.hpp"
-#include "platforms/sim/world/episode.hpp"
+#include "tests/integration/daemon/apartment_episode.hpp"
 #include "tests/integration/daemon/navd_process.hpp"
 
 namespace robostral {
@@ -24,14 +24,11 @@ namespace fs = std::filesystem;
 
 constexpr int kEpisodeDomain = 120;
 constexpr int kWatchdogDomain = 121;
-constexpr const char* kInstruction = "Walk past the coffee table to the orange painting.";
 
 std::string loopback_dds(int domain) {
   return "{enabled: true, domain_id: " + std::to_string(domain) +
          ", interface: lo, multicast: false, peers: [127.0.0.1]}";
 }
-
-const Eigen::Vector2d kGoal{5.0, 3.5};
 
 // A datagram socket standing in for systemd's notify socket; collects what the daemon sends.
 class NotifySocket {
@@ -77,12 +74,7 @@ class NavdSim : public ::testing::Test {
     dir_ = fs::path(::testing::TempDir()) / ("navd-sim-" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    sim::Episode episode;
-    episode.scene = "apartment";
-    episode.start = Pose2{1.0, 3.0, 0.0};
-    episode.goal = kGoal;
-    episode.instruction = kInstruction;
-    ASSERT_TRUE(sim::write_episodes((dir_ / "episodes.jsonl").string(), {episode}).is_ok());
+    ASSERT_TRUE(testing::write_apartment_episode((dir_ / "episodes.jsonl").string()).is_ok());
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -109,7 +101,7 @@ TEST_F(NavdSim, AnInstructionOverDdsDrivesToTheGoalStopsAndReturnsToIdle) {
       navd_.start(ROBOSTRAL_NAVD, write_config(loopback_dds(kEpisodeDomain)), (dir_ / "navd.log").string()));
   // As a user would: robostral-nav sends the instruction over DDS and waits for the episode's end.
   const testing::CommandRun nav = testing::run_command(
-      std::string(ROBOSTRAL_NAV) + " instruct \"" + kInstruction +
+      std::string(ROBOSTRAL_NAV) + " instruct \"" + testing::kApartmentInstruction +
       "\" --wait --wait-limit 300 --loopback --timeout 60 --domain " + std::to_string(kEpisodeDomain));
   ASSERT_EQ(nav.code, 0) << nav.output << navd_.log();
   EXPECT_NE(nav.output.find("episode ended: idle"), std::string::npos) << nav.output;
@@ -122,8 +114,8 @@ TEST_F(NavdSim, AnInstructionOverDdsDrivesToTheGoalStopsAndReturnsToIdle) {
   // The odometry (started at the episode's start) ends within 3 m of the goal.
   std::smatch match;
   ASSERT_TRUE(std::regex_search(log, match, std::regex(R"(odometry x=(\S+) y=(\S+) theta)"))) << log;
-  const Eigen::Vector2d end = Pose2{1.0, 3.0, 0.0}.transform({std::stod(match[1]), std::stod(match[2])});
-  EXPECT_LT((end - kGoal).norm(), 3.0) << log;
+  const Eigen::Vector2d end = testing::kApartmentStart.transform({std::stod(match[1]), std::stod(match[2])});
+  EXPECT_LT((end - testing::kApartmentGoal).norm(), 3.0) << log;
   // The episode's report: the measured result and its map.
   std::ifstream lines(dir_ / "out" / "episodes.jsonl");
   std::string line;

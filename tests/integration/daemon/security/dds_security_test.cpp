@@ -18,7 +18,7 @@
 #include "daemon/config/dds_security_section.hpp"
 #include "drivers/dds/cyclone_xml.hpp"
 #include "drivers/dds/dds_endpoint.hpp"
-#include "platforms/sim/world/episode.hpp"
+#include "tests/integration/daemon/apartment_episode.hpp"
 #include "tests/integration/daemon/navd_process.hpp"
 
 namespace robostral {
@@ -30,7 +30,6 @@ using nlohmann::json;
 constexpr int kValidDomain = 225;
 constexpr int kRefusedDomain = 226;
 constexpr int kBadFilesDomain = 227;
-constexpr const char* kInstruction = "Walk past the coffee table to the orange painting.";
 
 // The certificates of both CAs, made once for every test.
 class Certificates {
@@ -92,12 +91,7 @@ class DdsSecurity : public ::testing::Test {
     dir_ = fs::path(::testing::TempDir()) / ("navd-security-" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    sim::Episode episode;
-    episode.scene = "apartment";
-    episode.start = Pose2{1.0, 3.0, 0.0};
-    episode.goal = {5.0, 3.5};
-    episode.instruction = kInstruction;
-    ASSERT_TRUE(sim::write_episodes((dir_ / "episodes.jsonl").string(), {episode}).is_ok());
+    ASSERT_TRUE(testing::write_apartment_episode((dir_ / "episodes.jsonl").string()).is_ok());
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -190,8 +184,8 @@ TEST_F(DdsSecurity, AnOperatorWithTheRobotsCaCanInstructEngageAndReleaseTheEstop
   StatusWatcher watcher(kValidDomain);
   ASSERT_TRUE(watcher.next(seconds(90.0))) << "no status through DDS Security\n" << navd_.log();
 
-  const testing::CommandRun instruct =
-      nav(kValidDomain, std::string("instruct \"") + kInstruction + "\"", certs.operator_, 30);
+  const testing::CommandRun instruct = nav(
+      kValidDomain, std::string("instruct \"") + testing::kApartmentInstruction + "\"", certs.operator_, 30);
   ASSERT_EQ(instruct.code, 0) << instruct.output << navd_.log();
   EXPECT_NE(instruct.output.find("instruction accepted"), std::string::npos) << instruct.output;
 
@@ -229,7 +223,7 @@ TEST_F(DdsSecurity, WithoutACertificateOrWithAnotherCasNothingReachesTheDaemon) 
   for (const fs::path& security : {fs::path(), certs.rogue}) {
     const std::string who = security.empty() ? "plain DDS" : "another CA";
     for (const std::string& command :
-         {std::string("release"), std::string("instruct \"") + kInstruction + "\""}) {
+         {std::string("release"), std::string("instruct \"") + testing::kApartmentInstruction + "\""}) {
       const testing::CommandRun run = nav(kRefusedDomain, command, security, 3);
       EXPECT_EQ(run.code, 1) << who << ": " << command << "\n" << run.output;
       EXPECT_NE(run.output.find("no robostral-navd answered"), std::string::npos) << who << "\n"
