@@ -21,6 +21,15 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+// A sanitized daemon's resident memory grows by design (ASan's quarantine of freed blocks, TSan's
+// shadow memory): there the bound is not what is measured. scripts/test's soak stage checks it on the
+// plain build.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr const char* kMemoryBound = " --memory-growth-mb 4096";
+#else
+constexpr const char* kMemoryBound = "";
+#endif
+
 class Soak : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -32,7 +41,7 @@ class Soak : public ::testing::Test {
 
   std::string soak(double minutes, int domain, const std::string& extra = "") const {
     return std::string(ROBOSTRAL_NAV) + " soak --minutes " + std::to_string(minutes) + " --domain " +
-           std::to_string(domain) + " --out " + dir_.string() + " " + extra;
+           std::to_string(domain) + " --out " + dir_.string() + kMemoryBound + " " + extra;
   }
   std::string navd_log() const {
     std::ifstream in(dir_ / "navd.log");
