@@ -49,10 +49,13 @@ class NavdProcess : public ::testing::Test {
     return path.string();
   }
 
-  // Starts the daemon on that configuration with an instruction; its output goes to navd.log.
+  // Starts the daemon on that configuration with an instruction; its output goes to navd.log. Returns
+  // once it is ready: a SIGTERM before its handler is installed would just kill it (a sanitized build
+  // takes seconds to start).
   void start(const std::string& config) {
     ASSERT_TRUE(navd_.start(ROBOSTRAL_NAVD, config, (dir_ / "navd.log").string(),
                             {"--instruct", "drive down the hall"}));
+    ASSERT_TRUE(navd_.wait_for_log("robostral-navd ready", std::chrono::seconds(90))) << log();
   }
 
   std::string log() const { return navd_.log(); }
