@@ -15,7 +15,7 @@ robostral_test(NAME recording_readback_test SOURCES recording/recording_readback
 target_compile_definitions(recording_readback_test PRIVATE ROBOSTRAL_MCAP_READER="${mcap_reader_dir}/read_mcap.mjs")
 
 robostral_test(NAME runtime_sim_test SOURCES runtime/runtime_sim_test.cpp
-               LIBS robostral_runtime robostral_platforms_sim nlohmann_json::nlohmann_json LABEL integration)
+               LIBS robostral_runtime robostral_platforms_sim nlohmann_json::nlohmann_json LABEL integration TSAN)
 
 robostral_test(NAME navd_process_test SOURCES navd_process_test.cpp
                LIBS PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json OpenCV::imgcodecs OpenCV::core Threads::Threads

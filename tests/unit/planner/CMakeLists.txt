@@ -7,5 +7,5 @@ robostral_test(NAME frame_history_test SOURCES frame_history_test.cpp
 robostral_test(NAME request_builder_test SOURCES request_builder_test.cpp
                LIBS robostral_planner OpenCV::imgproc nlohmann_json::nlohmann_json LABEL unit)
 robostral_test(NAME planner_loop_test SOURCES planner_loop_test.cpp
-               LIBS robostral_planner OpenCV::imgproc nlohmann_json::nlohmann_json LABEL unit)
+               LIBS robostral_planner OpenCV::imgproc nlohmann_json::nlohmann_json LABEL unit TSAN)
 robostral_test(NAME planner_config_test SOURCES planner_config_test.cpp LIBS robostral_config LABEL unit)

@@ -5,7 +5,7 @@ robostral_test(NAME daemon_api_sim_test SOURCES api/daemon_api_sim_test.cpp
                LABEL integration TIMEOUT 180)
 robostral_test(NAME daemon_api_threads_test SOURCES api/daemon_api_threads_test.cpp
                LIBS robostral_daemon_io robostral_platforms_sim nlohmann_json::nlohmann_json
-               LABEL integration TIMEOUT 120)
+               LABEL integration TSAN TIMEOUT 120)
 robostral_test(NAME nav_cli_test SOURCES nav_cli_test.cpp
                LIBS PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json OpenCV::imgcodecs OpenCV::core Threads::Threads
                LABEL integration TIMEOUT 240)
