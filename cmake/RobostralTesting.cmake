@@ -1,7 +1,9 @@
 # robostral_test(NAME name SOURCES ... LIBS ... LABEL unit|integration|vm [TIMEOUT s] [TSAN] [FIXTURES f])
 # One gtest executable registered with ctest under a label; `scripts/test` runs every label.
-# TSAN marks a test that exercises threads: it also gets the label `tsan`, and the target
-# robostral_tsan_tests builds all of them (scripts/test runs them in a ThreadSanitizer build).
+# TSAN marks a test that exercises threads (or starts the threaded daemon): it also gets the label
+# `tsan`, and the target robostral_tsan_tests builds all of them (scripts/test runs them in a
+# ThreadSanitizer build). Every test runs under ASan+UBSan; under TSan a test without threads can show
+# no race, and the simulation's compute-bound tests run 40-70 times slower there.
 enable_testing()
 include(GoogleTest)
 function(robostral_test)

@@ -19,7 +19,7 @@ robostral_test(NAME runtime_sim_test SOURCES runtime/runtime_sim_test.cpp
 
 robostral_test(NAME navd_process_test SOURCES navd_process_test.cpp
                LIBS PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json OpenCV::imgcodecs OpenCV::core Threads::Threads
-               LABEL integration TIMEOUT 180)
+               LABEL integration TSAN TIMEOUT 180)
 target_compile_definitions(navd_process_test PRIVATE ROBOSTRAL_NAVD="$<TARGET_FILE:robostral-navd>")
 add_dependencies(navd_process_test robostral-navd)
 
@@ -53,7 +53,7 @@ robostral_test(NAME episode_fidelity_test SOURCES sim/episode_fidelity_test.cpp 
 
 robostral_test(NAME secrets_test SOURCES secrets_test.cpp
                LIBS PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json OpenCV::imgcodecs OpenCV::core Threads::Threads
-               LABEL integration TIMEOUT 180)
+               LABEL integration TSAN TIMEOUT 180)
 target_compile_definitions(secrets_test PRIVATE ROBOSTRAL_NAVD="$<TARGET_FILE:robostral-navd>")
 add_dependencies(secrets_test robostral-navd)
 
