@@ -47,12 +47,15 @@ void PolicyLoop::step(Timestamp now) {
 
   PolicyInput input;
   input.now = now;
-  input.waypoint = has_waypoint_ ? &waypoint_ : nullptr;
+  // A waypoint from before the end of its episode plans a rest (nullptr), as a STOP would.
+  const bool current =
+      has_waypoint_ && waypoint_.context_time >= episode_ended_at_.load(std::memory_order_acquire);
+  input.waypoint = current ? &waypoint_ : nullptr;
   input.base = base_;
   input.history = &history_;
   if (frames_ != nullptr) {
     input.current_frame = frames_->latest();
-    if (has_waypoint_) input.context_frame = frames_->find(waypoint_.context_frame_id);
+    if (current) input.context_frame = frames_->find(waypoint_.context_frame_id);
   }
 
   chunk_.count = 0;

@@ -6,6 +6,7 @@
 // daemon calls it on absolute deadlines (rt::PeriodicLoop); tests call it in simulated time.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 
 #include "core/action_chunk.hpp"
@@ -33,6 +34,11 @@ class PolicyLoop {
 
   void step(Timestamp now);
 
+  // An episode ended at `at` (cancel, e-stop, fault): from the next step on, a waypoint inferred on a
+  // frame captured before then is planned as a rest, even one the planner hands over later (a VLM call
+  // in flight when the episode ended). Any thread may call it.
+  void end_episode(Timestamp at) { episode_ended_at_.store(at, std::memory_order_release); }
+
   const PolicyLoopCounters& counters() const { return counters_; }
   const OdometryHistory& history() const { return history_; }
   const Status& last_error() const { return last_error_; }
@@ -57,6 +63,7 @@ class PolicyLoop {
   std::uint64_t seq_ = 0;
   PolicyLoopCounters counters_;
   Status last_error_;
+  std::atomic<Timestamp> episode_ended_at_{0};
 };
 
 }  // namespace robostral

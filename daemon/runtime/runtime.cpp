@@ -25,6 +25,7 @@ bool at_rest(const RuntimeSnapshot& s) {
 Runtime::Runtime(const DaemonConfig& config, RuntimeParts parts, const Clock& clock,
                  Lifecycle::Observer on_transition)
     : config_(config),
+      clock_(clock),
       parts_(std::move(parts)),
       frames_(static_cast<std::size_t>(config.camera.store_frames)),
       camera_loop_(parts_.camera ? std::make_unique<CameraLoop>(config.camera, *parts_.camera, frames_, clock)
@@ -86,6 +87,9 @@ void Runtime::cancel() {
     pending_instruction_.reset();
     pending_cancel_ = true;
   }
+  // Now, not when the planner thread gets to it: it may be waiting on a VLM call for seconds, and the
+  // policy would drive on the old waypoint meanwhile (after a fault's release, too).
+  policy_loop_.end_episode(clock_.now());
   if (lifecycle_.state() == LifecycleState::kNavigating) transition(LifecycleState::kIdle, "cancelled");
 }
 

@@ -128,6 +128,7 @@ class Runtime {
   void transition(LifecycleState to, const std::string& reason);
 
   DaemonConfig config_;
+  const Clock& clock_;
   RuntimeParts parts_;
   FrameStore frames_;
   ControlMailboxes mailboxes_;

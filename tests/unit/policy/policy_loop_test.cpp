@@ -84,6 +84,32 @@ TEST(PolicyLoop, StopsWithoutAWaypointThenFollowsOne) {
   EXPECT_EQ(rig.loop.history().size(), 2u);
 }
 
+TEST(PolicyLoop, AWaypointFromBeforeTheEpisodeEndedPlansARestEvenWhenItArrivesLater) {
+  Rig rig;
+  rig.base_at(0, {}, {0.2, 0.0, 0.0});
+  rig.loop.end_episode(millis(50));  // cancelled while a VLM call on an older frame was in flight
+  Waypoint wp;
+  wp.seq = 3;
+  wp.mode = WaypointMode::kDisplacement;
+  wp.context_time = 0;
+  wp.dx_m = 2.0;
+  rig.waypoints.write(wp);  // the call's answer comes after the cancel
+  rig.loop.step(kPeriod);
+  ActionChunk chunk;
+  ASSERT_TRUE(rig.chunks.read(chunk));
+  EXPECT_NEAR(step_twist(chunk, chunk.count - 1).vx, 0.0, 1e-12);  // brought to rest
+  EXPECT_LT(chunk.poses[chunk.count - 1].x, 0.3);
+
+  wp.seq = 4;
+  wp.context_time = millis(60);  // the next episode's first waypoint
+  rig.waypoints.write(wp);
+  rig.base_at(2 * kPeriod, {}, {});
+  rig.loop.step(2 * kPeriod);
+  ASSERT_TRUE(rig.chunks.read(chunk));
+  EXPECT_EQ(chunk.waypoint_seq, 4u);
+  EXPECT_GT(chunk.poses[chunk.count - 1].x, 0.3);
+}
+
 TEST(PolicyLoop, HandsThePolicyTheWaypointsContextFrameAndTheNewestFrame) {
   rt::TripleBuffer<Waypoint> waypoints;
   rt::TripleBuffer<BaseState> bases;
