@@ -32,6 +32,14 @@ inline Timestamp monotonic_now() {
   return static_cast<Timestamp>(ts.tv_sec) * kNanosPerSecond + ts.tv_nsec;
 }
 
+// Wall-clock time (CLOCK_REALTIME), nanoseconds since the Unix epoch: for ROS header stamps and
+// MCAP log times only, never for the process's own timing (it jumps when the clock is set).
+inline std::int64_t wall_clock_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * kNanosPerSecond + ts.tv_nsec;
+}
+
 inline timespec to_timespec(Timestamp t) {
   return timespec{static_cast<time_t>(t / kNanosPerSecond), static_cast<long>(t % kNanosPerSecond)};
 }

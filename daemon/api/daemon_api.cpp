@@ -14,8 +14,10 @@ Duration period_of(double rate_hz) {
   return static_cast<Duration>(1e9 / rate_hz);
 }
 
-std::int64_t wall_ns(const dds::msg::Time& t) {
-  return dds::from_ros_time(t);
+// The wall-clock time of something that happened at `t` on the runtime's clock: its age on that
+// clock, back from the wall clock's now (so the stamps follow the wall clock as NTP sets it).
+std::int64_t wall_ns_at(Timestamp t, Timestamp now) {
+  return wall_clock_now() - (now - t);
 }
 
 // The text of a refused instruction in the status and the log: bounded, whatever was sent.
@@ -97,8 +99,8 @@ void DaemonApi::step(Timestamp now) {
   observed_->diagnostics.on_io_step();
   take_commands(now);
   publish_odometry(now);
-  publish_plan();
-  publish_waypoint();
+  publish_plan(now);
+  publish_waypoint(now);
   publish_status(now);
   publish_diagnostics(now);
 }
@@ -206,31 +208,33 @@ void DaemonApi::publish_odometry(Timestamp now) {
   if (next_odom_ <= now) next_odom_ = now + period_of(rate);
   const RuntimeSnapshot& snap = runtime_.snapshot();
   if (snap.control_ticks == 0) return;
+  // Stamped with the tick that measured it, not with the publish time.
+  const dds::msg::Time stamp = dds::to_ros_time(wall_ns_at(snap.stamp, now));
   const dds::msg::Odometry odom =
-      api::odometry(snap.pose, snap.measured, dds::ros_now(), config_.odom_frame, config_.base_frame);
+      api::odometry(snap.pose, snap.measured, stamp, config_.odom_frame, config_.base_frame);
   if (Status s = odom_out_.write(odom); !s) log_.log(now, spdlog::level::warn, "api-odom", s.message());
 }
 
-void DaemonApi::publish_plan() {
+void DaemonApi::publish_plan(Timestamp now) {
   const RuntimeSnapshot& snap = runtime_.snapshot();
   if (!snap.plan || snap.plan->chunk.seq == plan_seq_) return;
   plan_seq_ = snap.plan->chunk.seq;
-  // The chunk's t0 on the wall clock: its age on the runtime's clock, back from now.
-  const std::int64_t t0_wall = wall_ns(dds::ros_now()) - (snap.stamp - snap.plan->chunk.t0);
+  const std::int64_t t0_wall = wall_ns_at(snap.plan->chunk.t0, now);
   const api::PathMessage path(snap.plan->chunk, snap.plan->origin, t0_wall, config_.odom_frame);
   if (Status s = plan_out_.write(path.message()); !s)
     log_.log(snap.stamp, spdlog::level::warn, "api-plan", s.message());
 }
 
-void DaemonApi::publish_waypoint() {
+void DaemonApi::publish_waypoint(Timestamp now) {
   const RuntimeSnapshot& snap = runtime_.snapshot();
   if (!snap.waypoint || snap.waypoint->seq == waypoint_seq_) return;
   const Waypoint& w = *snap.waypoint;
   waypoint_seq_ = w.seq;
   const Pose2 base = observed_->poses.pose_at(w.context_time, millis(50)).value_or(snap.pose);
   waypoint_target_ = w.mode == WaypointMode::kStop ? base : base.compose(Pose2{w.dx_m, w.dy_m, w.dtheta_rad});
-  const dds::msg::PoseStamped target =
-      api::pose_stamped(waypoint_target_, dds::ros_now(), config_.odom_frame);
+  // Stamped with the context frame's time, the base pose the target was placed from.
+  const dds::msg::PoseStamped target = api::pose_stamped(
+      waypoint_target_, dds::to_ros_time(wall_ns_at(w.context_time, now)), config_.odom_frame);
   if (Status s = waypoint_out_.write(target); !s) {
     log_.log(snap.stamp, spdlog::level::warn, "api-waypoint", s.message());
   }
@@ -257,7 +261,7 @@ void DaemonApi::publish_status(Timestamp now) {
 
   const RuntimeSnapshot& snap = runtime_.snapshot();
   api::StatusInputs in;
-  in.stamp_ns = wall_ns(dds::ros_now());
+  in.stamp_ns = wall_clock_now();
   in.state = std::string(to_string(runtime_.state()));
   in.reason = runtime_.state_reason();
   in.control_mode = std::string(to_string(snap.control_mode));

@@ -62,8 +62,8 @@ class DaemonApi final : public IoPart {
   void on_release(Timestamp now);
   bool reject(Timestamp now, api::RejectReason reason, const char* topic, const std::string& detail);
   void publish_odometry(Timestamp now);
-  void publish_plan();
-  void publish_waypoint();
+  void publish_plan(Timestamp now);
+  void publish_waypoint(Timestamp now);
   void publish_status(Timestamp now);
   void publish_diagnostics(Timestamp now);
   std::string change_key() const;

@@ -86,7 +86,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PlatformCapabilities, name, holo
 
 namespace robostral::recording {
 
-std::string recorded_config_json(const DaemonConfig& config, const PlatformCapabilities& capabilities) {
+std::string recorded_config_json(const DaemonConfig& config, const PlatformCapabilities& capabilities,
+                                 std::int64_t wall_minus_monotonic_ns) {
   const PlannerConfig& p = config.planner;
   const RecordedPlanner planner{p.output_format, p.multiple_points, p.qwen_min_pixels, p.qwen_max_pixels,
                                 p.qwen_factor,   p.max_abs_dx_m,    p.max_abs_dy_m,    p.max_abs_dtheta_rad,
@@ -103,7 +104,8 @@ std::string recorded_config_json(const DaemonConfig& config, const PlatformCapab
       {"planner", planner},
       {"policy", config.policy},
       {"controller", config.controller},
-      {"rates", {{"control_hz", config.rt.control.rate_hz}, {"policy_hz", config.rt.policy.rate_hz}}}};
+      {"rates", {{"control_hz", config.rt.control.rate_hz}, {"policy_hz", config.rt.policy.rate_hz}}},
+      {"clock", {{"wall_minus_monotonic_ns", wall_minus_monotonic_ns}}}};
   if (config.platform.type == "sim") json["platform"]["sim"] = sim;
   return json.dump();
 }
@@ -150,6 +152,9 @@ Result<RecordedConfig> parse_recorded_config(const std::string& text) {
     c.controller = json.at("controller").get<ControllerConfig>();
     c.rt.control.rate_hz = json.at("rates").at("control_hz").get<double>();
     c.rt.policy.rate_hz = json.at("rates").at("policy_hz").get<double>();
+    if (json.contains("clock")) {
+      out.wall_minus_monotonic_ns = json.at("clock").value("wall_minus_monotonic_ns", std::int64_t{0});
+    }
   } catch (const nlohmann::json::exception& e) {
     return Status(StatusCode::kInvalidArgument, std::string("/robostral/config: ") + e.what());
   }

@@ -5,6 +5,7 @@
 // source, the server URL, device paths) are left out.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "controllers/platform_interface.hpp"
@@ -17,9 +18,13 @@ struct RecordedConfig {
   DaemonConfig config;  // the recorded sections; the others keep their defaults
   PlatformCapabilities capabilities;
   std::string format = "robostral-recording-config/1";
+  // Header stamps and log times are the runtime's (monotonic) times plus this: replay subtracts it.
+  // 0 in recordings made before stamps were wall-clock time.
+  std::int64_t wall_minus_monotonic_ns = 0;
 };
 
-std::string recorded_config_json(const DaemonConfig& config, const PlatformCapabilities& capabilities);
+std::string recorded_config_json(const DaemonConfig& config, const PlatformCapabilities& capabilities,
+                                 std::int64_t wall_minus_monotonic_ns);
 Result<RecordedConfig> parse_recorded_config(const std::string& text);
 
 }  // namespace robostral::recording

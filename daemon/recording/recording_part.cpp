@@ -15,10 +15,6 @@ namespace {
 
 constexpr std::size_t kRememberedFrames = 256;
 
-RosTime stamp_of(Timestamp t) {
-  return RosTime::from_nanos(t);
-}
-
 nlohmann::json waypoint_json(const Waypoint& w) {
   return {{"seq", w.seq},
           {"mode", std::string(to_string(w.mode))},
@@ -47,7 +43,7 @@ RecordingPart::RecordingPart(Runtime& runtime, const RecordingConfig& config, st
 
 RecordingPart::RecordingPart(Runtime& runtime, const RecordingConfig& config,
                              std::unique_ptr<RecordSink> sink, RecordWriterLimits limits)
-    : runtime_(runtime), config_(config) {
+    : runtime_(runtime), config_(config), wall_offset_(wall_clock_now() - runtime.clock().now()) {
   register_topics(*sink);
   writer_ = std::make_unique<RecordWriter>(std::move(sink), limits);  // the sink is its thread's from here
   if (config_.camera_rate_hz > 0.0) camera_period_ = static_cast<Duration>(1e9 / config_.camera_rate_hz);
@@ -108,10 +104,12 @@ void RecordingPart::write(std::uint16_t channel, Timestamp t, std::vector<std::u
   if (!started_) {
     // Every file starts with the configuration (latched), so each one replays on its own.
     started_ = true;
-    const std::string json = recorded_config_json(runtime_.config(), runtime_.platform().capabilities());
+    const std::string json =
+        recorded_config_json(runtime_.config(), runtime_.platform().capabilities(), wall_offset_);
     write(config_ch_, t, encode_string(json), true);
   }
-  (void)writer_->push(channel, t, std::move(data), latched);  // a drop is counted by the writer
+  (void)writer_->push(channel, t + wall_offset_, std::move(data),
+                      latched);  // a drop is counted by the writer
 }
 
 void RecordingPart::on_telemetry(const ControlTelemetry& record) {

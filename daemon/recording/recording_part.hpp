@@ -11,7 +11,10 @@
 //   /camera/image/compressed   sensor_msgs/CompressedImage  JPEG at recording.camera_rate_hz, and
 //                                                     every frame a VLM call was made on
 //   /diagnostics               diagnostic_msgs/DiagnosticArray  at 1 Hz
-// Log time and header stamps are the data's monotonic time (capture, tick, chunk t0, answer).
+// Log time and header stamps are wall-clock time (what ROS and Foxglove show): the data's time on the
+// runtime's clock (capture, tick, chunk t0, answer) plus one offset, wall minus runtime clock,
+// measured when the part is made and carried in /robostral/config (clock.wall_minus_monotonic_ns), so
+// that replay takes the runtime's times back exactly. The JSON channels keep the runtime's times.
 // The io thread only encodes the records; the part's writer thread (RecordWriter) writes them, so a
 // disk that stalls never delays the e-stop or a DDS robot's stream: a full queue drops records and
 // counts them. A write error (disk full, unwritable directory) is counted, logged rate-limited, and
@@ -30,6 +33,7 @@
 #include "daemon/io/io_part.hpp"
 #include "daemon/recording/record_sink.hpp"
 #include "daemon/recording/record_writer.hpp"
+#include "daemon/recording/ros2_cdr_messages.hpp"
 #include "daemon/runtime/runtime.hpp"
 
 namespace robostral::recording {
@@ -75,7 +79,9 @@ class RecordingPart final : public IoPart {
  private:
   void register_topics(RecordSink& sink);
   void on_telemetry(const ControlTelemetry& record);
+  // t on the runtime's clock; written at t + wall_offset_.
   void write(std::uint16_t channel, Timestamp t, std::vector<std::uint8_t> data, bool latched = false);
+  RosTime stamp_of(Timestamp t) const { return RosTime::from_nanos(t + wall_offset_); }
   void record_frame(const Frame& frame);
   void record_exchanges();
   void record_plan(const PlannedChunk& plan);
@@ -86,6 +92,7 @@ class RecordingPart final : public IoPart {
   Runtime& runtime_;
   RecordingConfig config_;
   std::unique_ptr<RecordWriter> writer_;
+  std::int64_t wall_offset_ = 0;  // wall clock minus the runtime's clock, at construction
   std::uint64_t frames_ = 0;
   std::uint64_t exchanges_written_ = 0;
   std::vector<std::pair<std::string, std::uint16_t>> topics_;

@@ -51,6 +51,19 @@ struct Recording {
   std::vector<nlohmann::json> exchanges;
 };
 
+// Header stamps are wall-clock time; the JSON channels (chunk t0, exchanges) and the runtime that
+// replay re-runs are on the recorded runtime's clock.
+void back_to_runtime_clock(Recording& recording, std::int64_t wall_minus_monotonic_ns) {
+  if (wall_minus_monotonic_ns == 0) return;
+  for (OdomTick& tick : recording.odometry) tick.t -= wall_minus_monotonic_ns;
+  std::map<Timestamp, Twist2> commands;
+  for (const auto& [t, twist] : recording.commands) commands.emplace(t - wall_minus_monotonic_ns, twist);
+  recording.commands = std::move(commands);
+  std::map<Timestamp, std::vector<Pose2>> paths;
+  for (auto& [t, poses] : recording.paths) paths.emplace(t - wall_minus_monotonic_ns, std::move(poses));
+  recording.paths = std::move(paths);
+}
+
 Status read_recording(const std::vector<std::string>& files, Recording& out) {
   for (const std::string& file : files) {
     Result<McapSummary> summary =
@@ -94,6 +107,7 @@ Status read_recording(const std::vector<std::string>& files, Recording& out) {
     return Status(StatusCode::kInvalidArgument,
                   "no /robostral/config in the recording: it was not written by robostral-navd's recorder");
   }
+  back_to_runtime_clock(out, out.config->wall_minus_monotonic_ns);
   std::sort(out.odometry.begin(), out.odometry.end(),
             [](const OdomTick& a, const OdomTick& b) { return a.t < b.t; });
   return Status::ok();

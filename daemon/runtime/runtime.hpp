@@ -124,6 +124,8 @@ class Runtime {
   CameraLoop* camera_loop() { return camera_loop_.get(); }
   ControlMailboxes& mailboxes() { return mailboxes_; }
   const DaemonConfig& config() const { return config_; }
+  // The clock the runtime's times are on (monotonic in the daemon, simulated in tests).
+  const Clock& clock() const { return clock_; }
 
  private:
   void forward_waypoints();

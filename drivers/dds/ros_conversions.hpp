@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <ctime>
 
 #include "core/se2.hpp"
 #include "core/time.hpp"
@@ -55,9 +54,7 @@ inline std::int64_t from_ros_time(const msg::Time& t) {
 // The wall clock, for ROS headers (docs/architecture.md, "Time and frames": the process runs on
 // monotonic time and reads the wall clock only at its edges).
 inline msg::Time ros_now() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return to_ros_time(static_cast<std::int64_t>(ts.tv_sec) * kNanosPerSecond + ts.tv_nsec);
+  return to_ros_time(wall_clock_now());
 }
 
 }  // namespace robostral::dds

@@ -1,12 +1,14 @@
 // CommandTrace: what a daemon's MCAP recording says the controller commanded on every control tick
 // (/cmd_vel) and measured (/odom), for the fault tests: load it from a recording directory, find
 // when the robot came to rest after a fault, whether it moved after a time, and every tick that
-// broke the configured velocity or acceleration limits. Stamps are the daemon's monotonic time.
+// broke the configured velocity or acceleration limits. Times are the daemon's monotonic time: the
+// header stamps (wall-clock time) less the offset the recording's /robostral/config carries.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,16 +60,23 @@ inline Result<CommandTrace> load_command_trace(const std::string& directory) {
   if (files.empty()) return Status(StatusCode::kNotFound, "no .mcap recording in " + directory);
   CommandTrace trace;
   for (const std::string& file : files) {
+    std::int64_t offset = 0;  // wall minus monotonic, from the file's /robostral/config (its first message)
     Result<recording::McapSummary> summary = recording::read_mcap(
-        file, [&trace](const recording::McapChannel& channel, const recording::McapMessageView& m) -> Status {
-          if (channel.topic == "/cmd_vel") {
+        file, [&](const recording::McapChannel& channel, const recording::McapMessageView& m) -> Status {
+          if (channel.topic == "/robostral/config") {
+            Result<std::string> text = recording::decode_string(m.data);
+            if (!text) return text.status();
+            const nlohmann::json config = nlohmann::json::parse(*text, nullptr, false);
+            if (config.is_object() && config.contains("clock"))
+              offset = config["clock"].value("wall_minus_monotonic_ns", std::int64_t{0});
+          } else if (channel.topic == "/cmd_vel") {
             Result<recording::DecodedTwistStamped> cmd = recording::decode_twist_stamped(m.data);
             if (!cmd) return cmd.status();
-            trace.commands.push_back({cmd->stamp, cmd->twist});
+            trace.commands.push_back({cmd->stamp - offset, cmd->twist});
           } else if (channel.topic == "/odom") {
             Result<recording::DecodedOdometry> odom = recording::decode_odometry(m.data);
             if (!odom) return odom.status();
-            trace.odom.push_back({odom->stamp, odom->pose});
+            trace.odom.push_back({odom->stamp - offset, odom->pose});
           }
           return Status::ok();
         });

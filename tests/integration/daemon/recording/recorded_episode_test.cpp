@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,7 @@ class RecordedEpisode : public testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::string(temp_dir("recorded-episode"));
+    made_at_ = wall_clock_now();
     result_ = new EpisodeResult(run_recorded(*dir_, kEpisodeSeconds));
   }
   static void TearDownTestSuite() {
@@ -90,9 +92,37 @@ class RecordedEpisode : public testing::Test {
   }
   static std::string* dir_;
   static EpisodeResult* result_;
+  static std::int64_t made_at_;  // wall-clock time when the recording started
 };
 std::string* RecordedEpisode::dir_ = nullptr;
 EpisodeResult* RecordedEpisode::result_ = nullptr;
+std::int64_t RecordedEpisode::made_at_ = 0;
+
+// What ROS and Foxglove show: wall-clock stamps and log times, though the episode ran in simulated time.
+TEST_F(RecordedEpisode, ItsFirstStampIsTheWallClockTimeItWasMadeAt) {
+  ASSERT_FALSE(result_->recording_files.empty());
+  std::optional<std::uint64_t> first_log_time;
+  std::optional<Timestamp> first_odom;
+  std::uint64_t odom_log_time = 0;
+  Result<recording::McapSummary> summary = recording::read_mcap(
+      result_->recording_files.front(),
+      [&](const recording::McapChannel& channel, const recording::McapMessageView& m) -> Status {
+        if (!first_log_time) first_log_time = m.log_time;
+        if (channel.topic == "/odom" && !first_odom) {
+          Result<recording::DecodedOdometry> odom = recording::decode_odometry(m.data);
+          if (!odom) return odom.status();
+          first_odom = odom->stamp;
+          odom_log_time = m.log_time;
+        }
+        return Status::ok();
+      });
+  ASSERT_TRUE(summary) << summary.status().message();
+  ASSERT_TRUE(first_log_time && first_odom);
+  const auto minute = static_cast<double>(seconds(60.0));
+  EXPECT_NEAR(static_cast<double>(*first_log_time), static_cast<double>(made_at_), minute);
+  EXPECT_NEAR(static_cast<double>(*first_odom), static_cast<double>(made_at_), minute);
+  EXPECT_EQ(static_cast<std::uint64_t>(*first_odom), odom_log_time) << "a message's log time is its stamp";
+}
 
 TEST_F(RecordedEpisode, EveryTopicReadsBackInFoxglovesReaderWithTheRecordersCounts) {
   const EpisodeResult& result = *result_;
