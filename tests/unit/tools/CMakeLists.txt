@@ -21,3 +21,11 @@ add_test(NAME policy.train_ddp COMMAND /usr/bin/python3 -m unittest -v test_poli
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(policy.train policy.train_ddp PROPERTIES LABELS unit TIMEOUT 180
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;OMP_NUM_THREADS=1")
+
+# tools/rl/toy_server.py, toy_policy.py and train_loop.py's update, in-process (no socket): answers
+# that are candidates with the network's log-probabilities, seeded sampling, reloaded weights, and one
+# CISPO update on a hand-made rollout folder moving probability toward the positive advantage.
+add_test(NAME rl.toy_policy COMMAND /usr/bin/python3 -m unittest -v test_toy_rl
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(rl.toy_policy PROPERTIES LABELS unit TIMEOUT 120
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;OMP_NUM_THREADS=1")
