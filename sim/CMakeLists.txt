@@ -10,5 +10,6 @@ add_subdirectory(report)         # episode results and their report files
 # From here on the simulation uses the daemon's configuration and runtime.
 add_subdirectory(config)         # the configured robot as the simulator's, and back
 add_subdirectory(episode_run)    # one episode with the whole runtime in simulated time
+add_subdirectory(vlm_run)        # teleport episodes with a served VLM through the daemon's planner
 add_subdirectory(mode)           # the daemon's simulation mode (simulation.enabled)
-add_subdirectory(commands)       # robostral-sim: eval, episodes, soak
+add_subdirectory(commands)       # robostral-sim: eval, episodes, soak, dataset, rollouts

@@ -29,6 +29,7 @@ SimScheduler::SimScheduler(Runtime& runtime, ManualClock& clock, SimSchedulerCon
 void SimScheduler::planner_tick(Timestamp now) {
   planner::Planner& planner = runtime_.planner();
   const bool was_in_flight = planner.call_in_flight();
+  const std::uint64_t calls_before = planner.counters().calls;
   if (was_in_flight) {
     // The modelled latency has passed: the answer is due now. Wait (in real time) for the server.
     const auto give_up =
@@ -41,7 +42,11 @@ void SimScheduler::planner_tick(Timestamp now) {
   } else {
     runtime_.planner_step(now);
   }
-  // A call that started on this step is answered after the modelled latency.
+  // A call that started on this step is answered after the modelled latency, or the real one.
+  if (config_.call_latency && planner.counters().calls > calls_before) {
+    next_planner_ = now + std::max(config_.call_latency(), millis(1));
+    return;
+  }
   next_planner_ = now + (planner.call_in_flight() ? config_.vlm_latency : config_.planner_poll);
 }
 

@@ -2,7 +2,9 @@
 // faster than real time and deterministic for a seed — the evaluator's and the tests' stand-in for
 // the daemon's threads. The VLM's latency is modelled: a call started at t is answered at
 // t + vlm_latency of simulated time (waiting in real time for the server if it has not answered yet),
-// so the robot keeps moving on its current plan while the model thinks, as on a real robot.
+// so the robot keeps moving on its current plan while the model thinks, as on a real robot. With
+// call_latency set, a call is instead answered after the wall time the server really took (the
+// evaluator's served VLM: `robostral-sim eval --vlm`).
 #pragma once
 
 #include <functional>
@@ -17,6 +19,9 @@ struct SimSchedulerConfig {
   Duration planner_poll = millis(10);  // how often the planner checks for work between calls
   Duration io_period = millis(20);
   Duration reply_wait_limit = seconds(30.0);  // real time to wait for a server past the modelled latency
+  // Set: called right after a call has started; blocks until the server has answered (or the
+  // transport gave up) and returns that call's wall time, which replaces vlm_latency for it.
+  std::function<Duration()> call_latency;
 };
 
 class SimScheduler {

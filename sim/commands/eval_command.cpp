@@ -6,9 +6,11 @@
 #include <optional>
 
 #include "daemon/config/daemon_config.hpp"
+#include "planner/vlm_client.hpp"
 #include "sim/episode_run/episode_runner.hpp"
 #include "sim/expert/teleport_episode.hpp"
 #include "sim/report/episode_report.hpp"
+#include "sim/vlm_run/vlm_teleport_episode.hpp"
 #include "sim/world/episode_sampler.hpp"
 #include "sim/world/occupancy_grid.hpp"
 #include "sim/world/scene_loader.hpp"
@@ -55,6 +57,7 @@ EpisodeRunOptions full_run(const EvalOptions& options, const DaemonConfig& confi
   run.time_limit_s = options.time_limit_s;
   run.fov_error = options.fov_error;
   run.policy_wall_time = options.policy_time == "wall";
+  run.served_vlm = !options.vlm.url.empty();
   if (!options.record_dir.empty()) {  // one recording per episode and policy, for Foxglove and replay
     run.recording.enabled = true;
     run.recording.directory = options.record_dir;
@@ -68,6 +71,26 @@ struct Failure {
   Status status;
 };
 
+// The teleport run of one episode: the expert's answers, or the served VLM's through the planner
+// (`config`'s planner section, with --vlm applied).
+Result<EpisodeResult> teleport_episode(const Scene& scene, const Episode& episode, const EvalOptions& options,
+                                       const DaemonConfig& config) {
+  if (options.vlm.url.empty()) {
+    TeleportOptions teleport;
+    teleport.max_calls = options.max_calls;
+    Result<TeleportOutcome> outcome = run_teleport_episode(scene, episode, teleport);
+    if (!outcome) return outcome.status();
+    return to_episode_result(episode, *outcome);
+  }
+  Result<std::unique_ptr<planner::VlmClient>> client = planner::VlmClient::create(config.planner);
+  if (!client) return client.status();
+  VlmTeleportOptions vlm;
+  vlm.planner = config.planner;
+  vlm.camera = vlm_episode_camera(episode, config);
+  vlm.max_calls = options.max_calls;
+  return run_vlm_teleport_episode(scene, episode, vlm, **client);
+}
+
 // Runs one episode in the modes and policies asked for and reports each; nullopt when all went well.
 std::optional<Failure> evaluate(const Episode& episode, const EvalOptions& options, ModeResults& teleport,
                                 std::vector<PolicyRun>& policies) {
@@ -77,9 +100,9 @@ std::optional<Failure> evaluate(const Episode& episode, const EvalOptions& optio
   // One path finder per episode serves the teleport run and both maps.
   const PathFinder finder(OccupancyGrid::build(*scene, episode.robot.radius_m));
   if (options.mode != "full") {
-    Result<TeleportOutcome> outcome = run_teleport_episode(*scene, episode);
-    if (!outcome) return failed("teleport", outcome.status());
-    teleport.results.push_back(to_episode_result(episode, *outcome));
+    Result<EpisodeResult> result = teleport_episode(*scene, episode, options, policies.front().config);
+    if (!result) return failed("teleport", result.status());
+    teleport.results.push_back(std::move(result).value());
     if (Status s = write_episode_report(options.out_dir, "teleport", teleport.results.back(), *scene, finder);
         !s)
       return failed("teleport", s);
@@ -98,11 +121,15 @@ std::optional<Failure> evaluate(const Episode& episode, const EvalOptions& optio
   return std::nullopt;
 }
 
-// The configuration, with `kind` and --model over the file's (the defaults without --config).
+// The configuration, with `kind` and --model over the file's (the defaults without --config), and
+// the served VLM's options over its planner section.
 Result<DaemonConfig> eval_config(const EvalOptions& options, const std::string& kind) {
   const PolicyOverrides overrides{kind, options.model_path};
-  if (options.config_path.empty()) return parse_config("{}", "(default configuration)", overrides);
-  return load_config(options.config_path, overrides);
+  Result<DaemonConfig> config = options.config_path.empty()
+                                    ? parse_config("{}", "(default configuration)", overrides)
+                                    : load_config(options.config_path, overrides);
+  if (config) apply_served_vlm(options.vlm, config->planner);
+  return config;
 }
 
 // One configuration per policy the full mode runs.
@@ -148,8 +175,21 @@ CLI::App* add_eval_command(CLI::App& app, EvalOptions& eval) {
   cmd->add_option("--config", eval.config_path,
                   "Daemon configuration to evaluate (controller, policy, planner)");
   cmd->add_option("--out", eval.out_dir, "Folder for the per-episode results");
-  cmd->add_option("--vlm-latency", eval.vlm_latency_s, "Modelled VLM latency per call, seconds (full mode)");
-  cmd->add_option("--time-limit", eval.time_limit_s, "Simulated seconds before an episode is cut off");
+  cmd->add_option(
+      "--vlm-latency", eval.vlm_latency_s,
+      "The expert's modelled latency per call, seconds (full mode; a --vlm server's is its real one)");
+  cmd->add_option("--time-limit", eval.time_limit_s,
+                  "Full mode: simulated seconds before an episode is cut off");
+  cmd->add_option("--max-calls", eval.max_calls, "Teleport mode: VLM calls before an episode is cut off");
+  cmd->add_option("--vlm", eval.vlm.url,
+                  "A served VLM in the expert's place (both modes): its OpenAI-compatible endpoint, "
+                  "http://HOST:PORT[/v1[/chat/completions]]");
+  cmd->add_option("--vlm-model", eval.vlm.model, "With --vlm: the model name sent (default: planner.model)");
+  cmd->add_option("--format", eval.vlm.format,
+                  "With --vlm: the model's answer format, native, molmo, molmo2, qwen2_5_vl, qwen2_vl or "
+                  "qwen3_vl (default: planner.output.format)");
+  cmd->add_option("--api-key-env", eval.vlm.api_key_env,
+                  "With --vlm: the environment variable holding the server's API key");
   cmd->add_option(
       "--record", eval.record_dir,
       "Full mode: record each episode as MCAP files into this folder (see `robostral-nav replay`)");
@@ -164,6 +204,8 @@ std::string eval_options_error(const EvalOptions& options) {
     return "--policy must be geometric, diffusion or both, not '" + options.policy + "'";
   if (options.policy_time != "wall" && options.policy_time != "simulated")
     return "--policy-time must be wall or simulated, not '" + options.policy_time + "'";
+  if (options.max_calls < 1) return "--max-calls must be at least 1";
+  if (const std::string error = served_vlm_error(options.vlm); !error.empty()) return error;
   if (!(options.fov_error > -0.9 && options.fov_error < 2.0))
     return "--fov-error must be a fraction between -0.9 and 2, not " + std::to_string(options.fov_error);
   if (const std::optional<std::size_t> count = episode_count(options.episodes))
@@ -219,7 +261,9 @@ int run_eval(const EvalOptions& options) {
     std::fprintf(stderr, "%s\n", s.message().c_str());
     return 1;
   }
-  spdlog::set_level(spdlog::level::warn);  // the runtime's per-episode state changes would drown the table
+  // The runtime's per-episode state changes would drown the table, and with a served VLM so would
+  // the planner's warning per rejected or failed call (episodes.jsonl counts them).
+  spdlog::set_level(options.vlm.url.empty() ? spdlog::level::warn : spdlog::level::err);
 
   ModeResults teleport{"teleport", {}};
   for (const Episode& episode : *episodes) {

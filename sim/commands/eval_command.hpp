@@ -4,7 +4,9 @@
 // one policy or each of geometric and diffusion on the same episodes (--policy). Sampled episodes
 // come from one scene or several (--scene a,generated:900-904), generated ones among them. Prints a summary
 // table and writes the report of sim/report/episode_report.hpp into --out: one JSON line and one
-// top-down map PNG per episode, mode and policy, the summary plot and the table.
+// top-down map PNG per episode, mode and policy, the summary plot and the table. --vlm URL puts a
+// served VLM (an OpenAI-compatible server) in the expert's place in both modes, sent exactly what
+// the daemon's planner sends and read with its parser and validator (sim/vlm_run/).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "core/status.hpp"
+#include "sim/vlm_run/served_vlm.hpp"
 #include "sim/world/episode.hpp"
 
 namespace robostral::sim {
@@ -31,8 +34,10 @@ struct EvalOptions {
   std::string policy_time = "wall";  // wall: the diffusion deadline counts compute time; simulated: free
   std::string config_path;           // optional daemon config (controller, policy, planner format, ...)
   std::string out_dir = "eval-out";
-  double vlm_latency_s = 1.5;
+  double vlm_latency_s = 1.5;  // the expert's modelled latency; a served VLM's is its real one
   double time_limit_s = 180.0;
+  int max_calls = 60;  // teleport mode: calls before an episode is cut off
+  ServedVlm vlm;       // --vlm URL (--vlm-model, --format, --api-key-env): a served VLM instead of the expert
   std::string record_dir;  // full mode: record each episode (MCAP) into this folder
 };
 

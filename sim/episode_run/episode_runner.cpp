@@ -8,6 +8,7 @@
 #include "daemon/runtime/runtime.hpp"
 #include "planner/vlm_client.hpp"
 #include "sim/config/episode_robot_config.hpp"
+#include "sim/episode_run/measured_transport.hpp"
 #include "sim/episode_run/timed_policy.hpp"
 #include "sim/expert/expert_labeller.hpp"
 #include "sim/expert_server/capture_log.hpp"
@@ -36,11 +37,13 @@ ExpertConfig full_mode_expert(const EpisodeRunOptions& options) {
 }
 
 // The runtime's parts for one episode: the camera rendering the robot's true pose (each capture
-// logged for the expert), the planner's client of the expert server, the configured policy (timed,
-// its deadline on `policy_clock`; `timed` points at it), the robot.
+// logged for the expert), the planner's client of the expert server (or, timed when `measured` is
+// given, of the served VLM; `measured` then points at it), the configured policy (timed, its
+// deadline on `policy_clock`; `timed` points at it), the robot.
 Result<RuntimeParts> episode_parts(const DaemonConfig& config, const Scene& scene, const CameraModel& camera,
                                    const Clock& clock, std::unique_ptr<SimRobot> robot, CaptureLog& captures,
-                                   ComputeClock& policy_clock, TimedPolicy*& timed) {
+                                   ComputeClock& policy_clock, TimedPolicy*& timed,
+                                   MeasuredTransport** measured) {
   RuntimeParts parts;
   parts.camera = std::make_unique<SimCamera>(std::make_shared<const SceneRenderer>(scene), camera, clock,
                                              [&sim_robot = *robot, &captures](Timestamp t) {
@@ -49,7 +52,15 @@ Result<RuntimeParts> episode_parts(const DaemonConfig& config, const Scene& scen
                                              });
   Result<std::unique_ptr<planner::VlmClient>> client = planner::VlmClient::create(config.planner);
   if (!client) return client.status();
-  parts.transport = std::move(client).value();
+  if (measured != nullptr) {
+    // The planner's time-out bounds every call; the margin covers the hand-over to its worker.
+    auto timed_client = std::make_unique<MeasuredTransport>(std::move(client).value(),
+                                                            seconds(config.planner.timeout_s + 5.0));
+    *measured = timed_client.get();
+    parts.transport = std::move(timed_client);
+  } else {
+    parts.transport = std::move(client).value();
+  }
   Result<std::unique_ptr<FallbackPolicy>> policy =
       make_runtime_fallback_policy(config, robot->capabilities(), policy_clock);
   if (!policy) return policy.status();
@@ -133,14 +144,18 @@ Result<EpisodeResult> run_episode_full(const Episode& episode, const EpisodeRunO
   });
 
   CaptureLog captures;
-  ExpertServer expert(
-      labeller, config.planner, [&captures](Timestamp t) { return captures.at(t); }, options.expert_faults);
-  if (Status s = expert.start(); !s) return s;
-  expert.set_episode(episode.goal, *camera);
-  config.planner.url = expert.url();
+  std::unique_ptr<ExpertServer> expert;
+  if (!options.served_vlm) {
+    expert = std::make_unique<ExpertServer>(
+        labeller, config.planner, [&captures](Timestamp t) { return captures.at(t); }, options.expert_faults);
+    if (Status s = expert->start(); !s) return s;
+    expert->set_episode(episode.goal, *camera);
+    config.planner.url = expert->url();
+  }
 
-  Result<RuntimeParts> parts =
-      episode_parts(config, *scene, *camera, clock, std::move(robot_owner), captures, policy_clock, policy);
+  MeasuredTransport* measured = nullptr;
+  Result<RuntimeParts> parts = episode_parts(config, *scene, *camera, clock, std::move(robot_owner), captures,
+                                             policy_clock, policy, options.served_vlm ? &measured : nullptr);
   if (!parts) return parts.status();
   Runtime runtime(config, std::move(parts).value(), clock);
 
@@ -150,17 +165,25 @@ Result<EpisodeResult> run_episode_full(const Episode& episode, const EpisodeRunO
   result.rendered_hfov_deg = horizontal_fov_rad(camera->intrinsics()) * 180.0 / std::numbers::pi;
   result.runtime_hfov_deg =
       horizontal_fov_rad(runtime.config().camera.geometry.intrinsics) * 180.0 / std::numbers::pi;
-  SimScheduler scheduler(runtime, clock, options.scheduler);
+  SimSchedulerConfig scheduling = options.scheduler;
+  if (measured != nullptr) scheduling.call_latency = [measured] { return measured->wait_for_call(); };
+  SimScheduler scheduler(runtime, clock, scheduling);
   EpisodeTrace trace(seconds(options.trajectory_step_s), clock.now());
+  planner::PlannerCounters seen;
   scheduler.set_before_control([&](Timestamp now) {
     trace.sample(now, robot.true_pose(), result);
+    const planner::PlannerCounters counters = runtime.planner().counters();
+    note_failed_calls(seen, counters, robot.true_pose().translation(), result.vlm.failed);
+    seen = counters;
     trace.note_waypoint(
         runtime.snapshot().waypoint, [&captures](Timestamp t) { return captures.at(t); }, result);
   });
   std::unique_ptr<recording::RecordingPart> recorder = attach_recorder(runtime, scheduler, options);
 
   if (Status s = run_to_end(runtime, scheduler, clock, episode, options.time_limit_s, result); !s) return s;
-  result.vlm_calls = runtime.planner().counters().calls;
+  result.vlm.counts = runtime.planner().counters();
+  result.vlm.unanswered = unanswered_calls(result.vlm.counts);
+  result.vlm_calls = result.vlm.counts.calls;
   result.collisions = robot.contacts();
   result.policy_figures = policy->figures();
   (void)runtime.stop(clock.now());

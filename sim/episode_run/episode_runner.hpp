@@ -1,7 +1,9 @@
 // Runs one navigation episode of the simulator with the whole runtime ("full" mode of the
 // evaluator): the rendered camera, the planner talking over loopback HTTP to the expert server, the
 // policy at 10 Hz and the 100 Hz controller on the simulated robot's dynamics, with walls that stop
-// the robot, all in simulated time through the same step functions the daemon runs.
+// the robot, all in simulated time through the same step functions the daemon runs. With a served
+// VLM (served_vlm) the planner talks to config.planner.url instead, and each call is answered
+// after the time the server really took.
 #pragma once
 
 #include <string>
@@ -19,6 +21,9 @@ struct EpisodeRunOptions {
   DaemonConfig config;           // platform.sim, controller, policy, planner output format, ...
   SimSchedulerConfig scheduler;  // VLM latency model
   ExpertFaults expert_faults;
+  // config.planner names a served VLM (robostral-sim eval --vlm): no expert server, and each call
+  // answered in simulated time after its wall time (sim/episode_run/measured_transport.hpp).
+  bool served_vlm = false;
   double time_limit_s = 180.0;      // simulated time before the episode is cut off
   double trajectory_step_s = 0.1;   // spacing of the recorded trajectory points
   double max_displacement_m = 2.0;  // and, with nothing in view, never farther than this in one answer

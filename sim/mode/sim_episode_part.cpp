@@ -79,7 +79,8 @@ void SimEpisodePart::begin_when_ready(Timestamp now, const SimWorldState& state)
   run.episode = &episode;
   run.started = now;
   run.finished_before = runtime_.snapshot().episodes_finished;
-  run.calls_before = runtime_.planner().counters().calls;
+  run.planner_before = runtime_.planner().counters();
+  run.planner_seen = run.planner_before;
   run.contacts_before = state.contacts;
   run.trace = EpisodeTrace(kTrajectoryStep, now);
   run.result.episode = episode;
@@ -89,6 +90,9 @@ void SimEpisodePart::begin_when_ready(Timestamp now, const SimWorldState& state)
 void SimEpisodePart::follow(Timestamp now, const SimWorldState& state) {
   Running& run = *running_;
   run.trace.sample(now, state.pose, run.result);
+  const planner::PlannerCounters counters = runtime_.planner().counters();
+  note_failed_calls(run.planner_seen, counters, state.pose.translation(), run.result.vlm.failed);
+  run.planner_seen = counters;
   run.trace.note_waypoint(
       runtime_.snapshot().waypoint, [this](Timestamp t) { return world_.pose_at_capture(t); }, run.result);
   const LifecycleState lifecycle = runtime_.state();
@@ -109,7 +113,9 @@ void SimEpisodePart::finish(Timestamp now, const SimWorldState& state, const std
   EpisodeResult& result = run.result;
   result.trajectory.push_back(state.pose.translation());
   result.stop_reason = reason;
-  result.vlm_calls = runtime_.planner().counters().calls - run.calls_before;
+  result.vlm.counts = counts_since(run.planner_before, runtime_.planner().counters());
+  result.vlm.unanswered = unanswered_calls(result.vlm.counts);
+  result.vlm_calls = result.vlm.counts.calls;
   result.collisions = state.contacts - run.contacts_before;
   result.time_s = to_seconds(now - run.started);
   Result<EpisodeMetrics> metrics = episode_metrics(world_.path_finder(), result.trajectory, run.episode->goal,

@@ -44,8 +44,9 @@ class SimEpisodePart final : public IoPart {
   struct Running {
     const Episode* episode = nullptr;
     Timestamp started = 0;
-    std::uint64_t finished_before = 0;  // the runtime's STOP count when it started
-    std::uint64_t calls_before = 0;
+    std::uint64_t finished_before = 0;        // the runtime's STOP count when it started
+    planner::PlannerCounters planner_before;  // the planner's counters when it started
+    planner::PlannerCounters planner_seen;    // and at the last step, for the failed calls' places
     std::uint64_t contacts_before = 0;
     EpisodeTrace trace{0, 0};
     EpisodeResult result;

@@ -72,16 +72,19 @@ void draw_label(cv::Mat& image, const MapScale& scale, const Landmark& l) {
   cv::putText(image, l.name, at, kFont, font_scale, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
 }
 
-void draw_legend(cv::Mat& image, const MapScale& scale) {
+void draw_legend(cv::Mat& image, const MapScale& scale, const EpisodeMap& map) {
   struct Entry {
     const char* name;
     cv::Scalar colour;
   };
-  const Entry entries[] = {{"start", map_colour::kStart},
-                           {"goal (3 m circle)", map_colour::kGoal},
-                           {"shortest path", map_colour::kShortestPath},
-                           {"trajectory", map_colour::kTrajectory},
-                           {"waypoints", map_colour::kWaypoint}};
+  std::vector<Entry> entries = {{"start", map_colour::kStart},
+                                {"goal (3 m circle)", map_colour::kGoal},
+                                {"shortest path", map_colour::kShortestPath},
+                                {"trajectory", map_colour::kTrajectory},
+                                {"waypoints", map_colour::kWaypoint}};
+  // Only when there are some: the expert's maps keep their legend.
+  if (!map.rejected_calls.empty()) entries.push_back({"rejected", map_colour::kRejectedCall});
+  if (!map.failed_calls.empty()) entries.push_back({"failed call", map_colour::kFailedCall});
   int x = scale.margin_px;
   const int y = scale.image_height() - 10;
   for (const Entry& e : entries) {
@@ -142,6 +145,13 @@ cv::Mat draw_episode_map(const Scene& scene, const EpisodeMap& map, const MapSca
   if (map.trajectory.size() >= 2) {
     cv::polylines(area, pixels_of(scale, map.trajectory), false, map_colour::kTrajectory, 2, cv::LINE_8);
   }
+  // Squares wider than the start's disc, so one at the start still shows around it.
+  for (const Eigen::Vector2d& p : map.rejected_calls)
+    cv::drawMarker(area, scale.to_pixel_rounded(p), map_colour::kRejectedCall, cv::MARKER_SQUARE, 20, 2,
+                   cv::LINE_8);
+  for (const Eigen::Vector2d& p : map.failed_calls)
+    cv::drawMarker(area, scale.to_pixel_rounded(p), map_colour::kFailedCall, cv::MARKER_SQUARE, 26, 2,
+                   cv::LINE_8);
 
   // The start with an arrow along its heading, then the goal: drawn last, always on top.
   const cv::Point start = scale.to_pixel_rounded(map.start.translation());
@@ -158,7 +168,7 @@ cv::Mat draw_episode_map(const Scene& scene, const EpisodeMap& map, const MapSca
   const double caption_scale = caption_width > room ? 0.45 * room / caption_width : 0.45;
   cv::putText(image, map.caption, cv::Point(scale.margin_px, scale.image_height() - 28), kFont, caption_scale,
               cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  draw_legend(image, scale);
+  draw_legend(image, scale, map);
   return image;
 }
 

@@ -1,8 +1,9 @@
 // A top-down map of one evaluation episode, drawn with OpenCV: the scene's floors, walls (with
 // their thickness) and landmarks (coloured and labelled), the start (with its heading) and the goal
 // with its success circle, the shortest path, the driven trajectory, the VLM's waypoints and a
-// caption line with the episode's figures. The scale is a fixed number of pixels per metre chosen
-// once per scene (y up, x to the right), so a test or a reader can find any scene point's pixel.
+// caption line with the episode's figures; VLM calls that were rejected or failed (time-out, HTTP
+// error, no connection) are marked where the robot was. The scale is a fixed number of pixels per metre
+// chosen once per scene (y up, x to the right), so a test or a reader can find any scene point's pixel.
 // Drawing only: writing the PNG is the caller's (sim/report/episode_report.hpp).
 #pragma once
 
@@ -23,6 +24,8 @@ inline const cv::Scalar kGoal{0, 0, 220};
 inline const cv::Scalar kShortestPath{170, 150, 0};
 inline const cv::Scalar kTrajectory{200, 0, 200};
 inline const cv::Scalar kWaypoint{0, 140, 255};
+inline const cv::Scalar kRejectedCall{255, 0, 0};  // a square where an answer was rejected
+inline const cv::Scalar kFailedCall{0, 0, 0};      // a square where a call timed out or failed
 inline const cv::Scalar kWall{55, 55, 55};
 inline const cv::Scalar kBackground{255, 255, 255};
 }  // namespace map_colour
@@ -52,10 +55,12 @@ struct EpisodeMap {
   Pose2 start;
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   double success_radius_m = 3.0;
-  std::vector<Eigen::Vector2d> shortest_path;  // scene frame, start to goal
-  std::vector<Eigen::Vector2d> trajectory;     // the driven positions, in order
-  std::vector<Eigen::Vector2d> waypoints;      // the VLM's targets
-  std::string caption;                         // "episode 3  full  NE 0.42 m  success yes  ..."
+  std::vector<Eigen::Vector2d> shortest_path;   // scene frame, start to goal
+  std::vector<Eigen::Vector2d> trajectory;      // the driven positions, in order
+  std::vector<Eigen::Vector2d> waypoints;       // the VLM's targets
+  std::vector<Eigen::Vector2d> rejected_calls;  // where the robot was when an answer was rejected
+  std::vector<Eigen::Vector2d> failed_calls;    // ... when a call timed out or failed
+  std::string caption;                          // "episode 3  full  NE 0.42 m  success yes  ..."
 };
 
 // CV_8UC3 BGR, scale.image_width() × scale.image_height(). The start and the goal are drawn last,

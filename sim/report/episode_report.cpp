@@ -33,13 +33,27 @@ nlohmann::json metrics_json(const EpisodeMetrics& m) {
           {"path_length_m", m.path_length_m},           {"shortest_m", m.shortest_m}};
 }
 
+nlohmann::json failed_calls_json(const std::vector<FailedCall>& calls) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const FailedCall& c : calls) out.push_back({c.position.x(), c.position.y(), c.outcome});
+  return out;
+}
+
 std::string map_caption(const std::string& mode, const EpisodeResult& r) {
-  char line[256];
+  char line[320];
   std::snprintf(line, sizeof line, "episode %llu  %s  NE %.2f m  success %s  SPL %.2f  collisions %llu  (%s)",
                 static_cast<unsigned long long>(r.episode.id), mode.c_str(), r.metrics.navigation_error_m,
                 r.metrics.success ? "yes" : "no", r.metrics.spl,
                 static_cast<unsigned long long>(r.collisions), r.stop_reason.c_str());
-  return line;
+  std::string caption = line;
+  if (!r.vlm.failed.empty()) {
+    const auto rejected = static_cast<std::size_t>(std::count_if(
+        r.vlm.failed.begin(), r.vlm.failed.end(), [](const FailedCall& c) { return c.rejected(); }));
+    std::snprintf(line, sizeof line, "  calls %llu: rejected %zu, failed %zu",
+                  static_cast<unsigned long long>(r.vlm_calls), rejected, r.vlm.failed.size() - rejected);
+    caption += line;
+  }
+  return caption;
 }
 
 Status write_png(const std::string& path, const cv::Mat& image) {
@@ -217,6 +231,41 @@ std::string field_of_view_note(const std::vector<ModeResults>& runs) {
   return {};
 }
 
+// Per run whose VLM calls did not all become waypoints: what became of them, totals over its episodes.
+std::string vlm_outcome_note(const std::vector<ModeResults>& runs) {
+  std::string out;
+  for (const ModeResults& run : runs) {
+    planner::PlannerCounters total;
+    std::uint64_t unanswered = 0;
+    for (const EpisodeResult& r : run.results) {
+      add_counts(r.vlm.counts, total);
+      unanswered += r.vlm.unanswered;
+    }
+    if (total.successes == total.calls) continue;
+    std::string reasons;
+    for (std::size_t k = 0; k < planner::kRejectReasonCount; ++k) {
+      if (total.rejects[k] == 0) continue;
+      reasons += (reasons.empty() ? " (" : ", ") +
+                 std::string(to_string(static_cast<planner::RejectReason>(k))) + " " +
+                 std::to_string(total.rejects[k]);
+    }
+    if (!reasons.empty()) reasons += ")";
+    char line[512];
+    std::snprintf(
+        line, sizeof line,
+        "%s VLM calls: %llu, waypoints %llu, rejected %llu%s, timeouts %llu, HTTP errors %llu, "
+        "unavailable %llu, oversized %llu, unanswered at the end %llu\n",
+        run_label(run).c_str(), static_cast<unsigned long long>(total.calls),
+        static_cast<unsigned long long>(total.successes),
+        static_cast<unsigned long long>(total.total_rejects()), reasons.c_str(),
+        static_cast<unsigned long long>(total.timeouts), static_cast<unsigned long long>(total.http_errors),
+        static_cast<unsigned long long>(total.unavailable), static_cast<unsigned long long>(total.oversized),
+        static_cast<unsigned long long>(unanswered + total.cancelled));
+    out += line;
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<Scene> load_episode_scene(const Episode& episode) {
@@ -231,6 +280,8 @@ EpisodeResult to_episode_result(const Episode& episode, const TeleportOutcome& o
   r.waypoints = outcome.waypoints;
   r.stop_reason = outcome.stopped ? "stop" : "call limit";
   r.vlm_calls = static_cast<std::uint64_t>(outcome.calls);
+  r.vlm.counts.calls = r.vlm_calls;  // the expert's answers are never refused
+  r.vlm.counts.successes = r.vlm_calls;
   return r;
 }
 
@@ -267,6 +318,8 @@ std::string episode_json_line(const std::string& mode, const EpisodeResult& r) {
       {"final_position", r.trajectory.empty()
                              ? nlohmann::json()
                              : nlohmann::json{r.trajectory.back().x(), r.trajectory.back().y()}},
+      {"vlm_outcomes", vlm_calls_json(r.vlm)},
+      {"failed_calls", failed_calls_json(r.vlm.failed)},
       {"waypoints", points_json(r.waypoints)},
       {"trajectory", points_json(r.trajectory)}};
   if (r.policy.empty()) return line.dump();
@@ -297,6 +350,8 @@ Status write_episode_report(const std::string& out_dir, const std::string& mode,
   }
   map.trajectory = result.trajectory;
   map.waypoints = result.waypoints;
+  for (const FailedCall& c : result.vlm.failed)
+    (c.rejected() ? map.rejected_calls : map.failed_calls).push_back(c.position);
   const std::string run = result.policy.empty() ? mode : mode + "-" + result.policy;
   map.caption = map_caption(run, result);
   return write_png(out_dir + "/" + run + "-" + std::to_string(result.episode.id) + ".png",
@@ -325,6 +380,7 @@ std::string summary_table(const std::vector<ModeResults>& runs) {
   for (const ModeResults& run : runs) out += table_row(run);
   out += comparisons(runs);
   out += field_of_view_note(runs);
+  out += vlm_outcome_note(runs);
   out += scene_breakdown(runs);
   return out;
 }

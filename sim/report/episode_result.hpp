@@ -1,6 +1,7 @@
 // EpisodeResult: what one simulated episode came to, whichever ran it (the evaluator's teleport or
 // full mode, the daemon's simulation mode): the episode, its metrics, the true trajectory and the
-// expert's waypoints in the scene frame, why it stopped, and what the recorder wrote of it.
+// expert's waypoints in the scene frame, why it stopped, what became of its VLM calls, and what the
+// recorder wrote of it.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/report/vlm_calls.hpp"
 #include "sim/world/episode.hpp"
 #include "sim/world/navigation_metrics.hpp"
 
@@ -36,6 +38,7 @@ struct EpisodeResult {
   std::vector<Eigen::Vector2d> waypoints;   // the expert's targets, scene frame
   std::string stop_reason;                  // "stop" (the VLM said STOP), "timeout", "fault: ..."
   std::uint64_t vlm_calls = 0;
+  VlmCalls vlm;  // the calls' outcomes by kind and reason, and where the rejected and failed ones were
   std::uint64_t collisions = 0;
   double time_s = 0.0;  // simulated
 

@@ -1,6 +1,7 @@
 // A fake OpenAI-compatible chat server on loopback, standing in for the VLM server in the planner's
 // and the daemon's integration tests. It records every request (body and headers) and answers from
-// a script: status, body and an optional delay.
+// a script: status, body and an optional delay. The script sees the request's index, and may see its
+// body too (a scripted VLM that answers what the request asks for: tests/support/scripted_vlm.hpp).
 #pragma once
 
 #include <httplib.h>
@@ -33,7 +34,12 @@ struct RecordedRequest {
 class FakeOpenAiServer {
  public:
   // script(k) answers the k-th request (0-based).
-  explicit FakeOpenAiServer(std::function<FakeReply(std::size_t)> script) : script_(std::move(script)) {
+  explicit FakeOpenAiServer(std::function<FakeReply(std::size_t)> script)
+      : FakeOpenAiServer(
+            [script = std::move(script)](std::size_t k, const std::string&) { return script(k); }) {}
+  // script(k, body) answers the k-th request, whose body is `body`.
+  explicit FakeOpenAiServer(std::function<FakeReply(std::size_t, const std::string&)> script)
+      : script_(std::move(script)) {
     server_.Post("/v1/chat/completions",
                  [this](const httplib::Request& request, httplib::Response& response) {
                    std::size_t index = 0;
@@ -42,7 +48,7 @@ class FakeOpenAiServer {
                      index = requests_.size();
                      requests_.push_back({request.body, request.get_header_value("Authorization")});
                    }
-                   const FakeReply reply = script_(index);
+                   const FakeReply reply = script_(index, request.body);
                    // Sleep in slices so the server can shut down while a reply is delayed.
                    for (int waited = 0; waited < reply.delay_ms && !stopping_.load(); waited += 5) {
                      std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -84,7 +90,7 @@ class FakeOpenAiServer {
         });
   }
 
-  std::function<FakeReply(std::size_t)> script_;
+  std::function<FakeReply(std::size_t, const std::string&)> script_;
   httplib::Server server_;
   int port_ = 0;
   std::thread thread_;

@@ -6,7 +6,7 @@ robostral_library(robostral_sim_dataset
           sample_labeller.cpp sample_record.cpp tar_writer.cpp shard_parts.cpp dataset_manifest.cpp
           manifest_files.cpp vlm_options.cpp vlm_rollout.cpp vlm_record.cpp vlm_manifest.cpp vlm_command.cpp
           dataset_command.cpp
-  PUBLIC robostral_sim_expert robostral_sim_expert_server robostral_planner robostral_sim_render
+  PUBLIC robostral_sim_expert robostral_sim_expert_server robostral_sim_vlm_run robostral_planner robostral_sim_render
          robostral_core CLI11::CLI11 nlohmann_json::nlohmann_json OpenCV::core
   PRIVATE OpenCV::imgproc)
 target_compile_definitions(robostral_sim_dataset PRIVATE ROBOSTRAL_VERSION="${PROJECT_VERSION}")

@@ -1,8 +1,6 @@
 #include "sim/commands/dataset/vlm_options.hpp"
 
-#include <array>
 #include <sstream>
-#include <utility>
 
 #include "sim/commands/dataset/dataset_options.hpp"
 #include "sim/world/scene_name.hpp"
@@ -14,22 +12,7 @@ Status invalid(const std::string& message) {
   return Status(StatusCode::kInvalidArgument, message);
 }
 
-constexpr std::array<std::pair<const char*, OutputFormat>, 6> kFormats{
-    {{"native", OutputFormat::kNative},
-     {"molmo", OutputFormat::kMolmo},
-     {"molmo2", OutputFormat::kMolmo2},
-     {"qwen2_5_vl", OutputFormat::kQwen25Vl},
-     {"qwen2_vl", OutputFormat::kQwen2Vl},
-     {"qwen3_vl", OutputFormat::kQwen3Vl}}};
-
 }  // namespace
-
-Result<OutputFormat> parse_output_format(const std::string& text) {
-  for (const auto& [name, format] : kFormats) {
-    if (text == name) return format;
-  }
-  return invalid("--format: '" + text + "' is not native, molmo, molmo2, qwen2_5_vl, qwen2_vl or qwen3_vl");
-}
 
 Result<LabelPath> parse_label_path(const std::string& text) {
   if (text == "reference") return LabelPath::kReference;

@@ -9,6 +9,7 @@
 
 #include "core/status.hpp"
 #include "planner/planner_config.hpp"
+#include "sim/vlm_run/served_vlm.hpp"
 
 namespace robostral::sim::dataset {
 
@@ -37,8 +38,7 @@ struct VlmDatasetOptions {
   bool tar = false;       // also shards/vlm-KKKKK.tar: per step <EEEEEEEE-SSSS>.json and .jpg
 };
 
-// "native", "molmo", "molmo2", "qwen2_5_vl", "qwen2_vl", "qwen3_vl".
-Result<OutputFormat> parse_output_format(const std::string& text);
+// The formats' names: sim/vlm_run/served_vlm.hpp's parse_output_format, shared with eval and rollouts.
 Result<LabelPath> parse_label_path(const std::string& text);
 Status check_options(const VlmDatasetOptions& options);
 // The planner configuration the data is made for: defaults, with the options' format, image and history.

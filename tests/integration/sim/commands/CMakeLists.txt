@@ -7,13 +7,13 @@ add_dependencies(soak_test robostral-navd robostral-sim)
 # `robostral-sim eval --policy both --fov-error 0.2` through the command's own source.
 robostral_test(NAME eval_policies_test
                SOURCES eval_policies_test.cpp ${PROJECT_SOURCE_DIR}/sim/commands/eval_command.cpp
-               LIBS robostral_sim_episode_run CLI11::CLI11 LABEL integration TIMEOUT 300)
+               LIBS robostral_sim_episode_run robostral_sim_vlm_run CLI11::CLI11 LABEL integration TIMEOUT 300)
 # `robostral-sim eval --scene` and `episodes --scene` with generated scenes: the episodes split across
 # a scene list, and an episode file naming generated:S evaluated in teleport mode.
 robostral_test(NAME eval_scenes_test
                SOURCES eval_scenes_test.cpp ${PROJECT_SOURCE_DIR}/sim/commands/eval_command.cpp
                        ${PROJECT_SOURCE_DIR}/sim/commands/episodes_command.cpp
-               LIBS robostral_sim_episode_run CLI11::CLI11 LABEL integration TIMEOUT 300)
+               LIBS robostral_sim_episode_run robostral_sim_vlm_run CLI11::CLI11 LABEL integration TIMEOUT 300)
 # `robostral-sim dataset policy`: repeatable bytes, --shard unions, shards Python's tarfile and
 # tools/policy/train.py read (Debian's python3-torch and python3-pil).
 add_test(NAME sim.dataset_command COMMAND /usr/bin/python3 -m unittest -v test_dataset_command
@@ -30,3 +30,11 @@ robostral_test(NAME dataset_vlm_test SOURCES dataset_vlm_test.cpp LIBS nlohmann_
                LABEL integration TIMEOUT 300)
 target_compile_definitions(dataset_vlm_test PRIVATE ROBOSTRAL_SIM="$<TARGET_FILE:robostral-sim>")
 add_dependencies(dataset_vlm_test robostral-sim)
+# `robostral-sim eval --vlm` against a scripted OpenAI-compatible server: each answer format, a server
+# that says STOP, answers garbage, too late or not at all, in teleport and full mode.
+robostral_test(NAME eval_vlm_test SOURCES eval_vlm_test.cpp
+               LIBS robostral_sim_vlm_run robostral_config nlohmann_json::nlohmann_json OpenCV::imgcodecs
+                    PkgConfig::CPP_HTTPLIB Threads::Threads
+               LABEL integration TIMEOUT 300)
+target_compile_definitions(eval_vlm_test PRIVATE ROBOSTRAL_SIM="$<TARGET_FILE:robostral-sim>")
+add_dependencies(eval_vlm_test robostral-sim)
