@@ -1,11 +1,12 @@
 # sim/commands: robostral-sim, the simulation's command-line tool. One file (or folder) per
-# subcommand, registered in sim_main.cpp: eval, episodes, soak, dataset; rollouts join them here.
+# subcommand, registered in sim_main.cpp: eval, episodes, soak, dataset, rollouts.
 add_subdirectory(dataset)
-robostral_executable(robostral-sim sim_main.cpp eval_command.cpp episodes_command.cpp
+add_subdirectory(rollouts)
+robostral_executable(robostral-sim sim_main.cpp eval_command.cpp episodes_command.cpp rollouts_command.cpp
                                    soak/soak_command.cpp soak/soak_setup.cpp soak/soak_run.cpp
                                    soak/soak_episodes.cpp soak/soak_fault_cycle.cpp soak/soak_daemon_view.cpp soak/soak_figures.cpp
                                    soak/soak_faults.cpp soak/navd_child.cpp soak/soak_report.cpp)
-target_link_libraries(robostral-sim PRIVATE robostral_sim_episode_run robostral_sim_dataset robostral_api_client robostral_daemon_service
+target_link_libraries(robostral-sim PRIVATE robostral_sim_episode_run robostral_sim_dataset robostral_sim_rollouts robostral_api_client robostral_daemon_service
                                             CLI11::CLI11
                                             nlohmann_json::nlohmann_json)
 # Beside robostral-navd's build folder, not in it: the soak finds the daemon next to itself when

@@ -38,3 +38,10 @@ robostral_test(NAME eval_vlm_test SOURCES eval_vlm_test.cpp
                LABEL integration TIMEOUT 300)
 target_compile_definitions(eval_vlm_test PRIVATE ROBOSTRAL_SIM="$<TARGET_FILE:robostral-sim>")
 add_dependencies(eval_vlm_test robostral-sim)
+# `robostral-sim rollouts` against a scripted server with log-probabilities: records, rewards,
+# advantages, repeatable bytes, shards.
+robostral_test(NAME rollouts_test SOURCES rollouts_test.cpp
+               LIBS robostral_sim_rollouts nlohmann_json::nlohmann_json PkgConfig::CPP_HTTPLIB Threads::Threads
+               LABEL integration TIMEOUT 300)
+target_compile_definitions(rollouts_test PRIVATE ROBOSTRAL_SIM="$<TARGET_FILE:robostral-sim>")
+add_dependencies(rollouts_test robostral-sim)
