@@ -120,6 +120,9 @@ def complete(holder, request):
 
 class Handler(http.server.BaseHTTPRequestHandler):
     protocol_version = "HTTP/1.1"  # keep-alive: the planner keeps one connection open
+    # The headers and the body are two writes: with Nagle's algorithm the body would wait for the
+    # client's delayed ACK (about 40 ms a call, most of a rollout's time).
+    disable_nagle_algorithm = True
     holder = None  # set by serve()
 
     def log_message(self, *_):

@@ -2,10 +2,11 @@
 """The reinforcement-learning loop end to end, on a toy policy: sample, simulate, reward, update.
 
   /usr/bin/python3 tools/rl/train_loop.py --out DIR [--updates 300] [--episodes 8] [--group 4]
-      [--temperature 1.0] [--max-calls 10] [--seed 1] [--lr 0.01] [--eps-high 0.2]
+      [--temperature 1.0] [--max-calls 12] [--seed 1] [--lr 0.01] [--eps-high 0.2] [--fresh-episodes]
 
 Each update runs `robostral-sim rollouts` against tools/rl/toy_server.py (started here, on a free
-loopback port) on the same training episodes, with a fresh sampling seed per update; reads the rollout
+loopback port) on the same training episodes with a fresh sampling seed per update (or, with
+--fresh-episodes, on newly sampled episodes every update); reads the rollout
 files (docs/rl.md, "Rollout format"); recomputes log π_θ of every sampled answer from the request the
 planner built (its newest frame from the frame files, its instruction, its image count); minimises
 tools/rl/cispo.py's loss with the server's log-probabilities as π_old and the files' group-relative
@@ -24,6 +25,7 @@ import glob
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -181,9 +183,13 @@ def wait_for_update(url, update, timeout_s=30.0):
         time.sleep(0.05)
 
 
-def rollouts(sim, url, episodes, out, group, temperature, seed, max_calls, log):
+def rollouts(sim, url, episodes, out, group, temperature, seed, max_calls, log, scene=None):
+    """One `robostral-sim rollouts` run into `out` (emptied first); `episodes` a file, or a count
+    sampled in `scene` with `seed` (which then also seeds the calls)."""
+    shutil.rmtree(out, ignore_errors=True)  # the folder holds one run: no frames left from the last
     run_sim(sim, ["rollouts", "--vlm", url, "--episodes", episodes, "--group", group, "--temperature", temperature,
-                  "--seed", seed, "--max-calls", max_calls, "--out", out], log)
+                  "--seed", seed, "--max-calls", max_calls, "--out", out] + (["--scene", scene] if scene else []),
+            log)
     return rollout_figures(out)
 
 
@@ -191,10 +197,27 @@ def rollouts(sim, url, episodes, out, group, temperature, seed, max_calls, log):
 # The curve.
 
 
+# 3 × 5 pixel glyphs for the axis labels (no font library): each row's three bits, left to right.
+GLYPHS = {"0": (7, 5, 5, 5, 7), "1": (2, 6, 2, 2, 7), "2": (7, 1, 7, 4, 7), "3": (7, 1, 7, 1, 7), "4": (5, 5, 7, 1, 1),
+          "5": (7, 4, 7, 1, 7), "6": (7, 4, 7, 5, 7), "7": (7, 1, 1, 1, 1), "8": (7, 5, 7, 5, 7), "9": (7, 5, 7, 1, 7),
+          "-": (0, 0, 7, 0, 0)}
+
+
+def draw_text(img, x, y, text, scale=2, color=(0, 0, 0)):
+    """`text` (digits and minus) with its top left corner at (x, y)."""
+    for glyph in text:
+        for row, bits in enumerate(GLYPHS[glyph]):
+            for col in range(3):
+                if bits & (4 >> col):
+                    img[y + row * scale:y + (row + 1) * scale, x + col * scale:x + (col + 1) * scale] = color
+        x += 4 * scale
+
+
 def plot_rewards(path, updates, rewards, width=640, height=360, window=20):
-    """Mean reward per update in grey, its trailing `window`-update mean in blue; y grid every metre."""
+    """Mean reward per update in grey, its trailing `window`-update mean in blue. The y axis is the
+    reward in metres (a grid line at each, labelled every other), the x axis the update (ten divisions)."""
     img = np.full((height, width, 3), 255, dtype=np.uint8)
-    left, right, top, bottom = 40, width - 10, 10, height - 30
+    left, right, top, bottom = 40, width - 20, 10, height - 30
     if not rewards:
         write_png(path, width, height, img)
         return
@@ -208,9 +231,16 @@ def plot_rewards(path, updates, rewards, width=640, height=360, window=20):
         return int(round(x)), int(round(y))
 
     for metre in range(lo, hi + 1):
-        img[px(u0, metre)[1], left:right + 1] = 170 if metre % 5 == 0 else 225
+        y = px(u0, metre)[1]
+        img[y, left:right + 1] = 170 if metre % 2 == 0 else 225
+        if metre % 2 == 0:
+            draw_text(img, 4, max(0, y - 5), str(metre))
     for k in range(11):
-        img[top:bottom + 1, left + k * (right - left) // 10] = 225
+        x = left + k * (right - left) // 10
+        img[top:bottom + 1, x] = 225
+        if k % 2 == 0:
+            label = str(int(round(u0 + k * (u1 - u0) / 10)))
+            draw_text(img, max(0, x - 4 * len(label)), bottom + 8, label)
     img[top:bottom + 1, left] = 0
     img[bottom, left:right + 1] = 0
 
@@ -237,13 +267,16 @@ def parse_args(argv):
     p.add_argument("--sim", default=os.path.join(ROOT, "build", "sim", "robostral-sim"))
     p.add_argument("--updates", type=int, default=300)
     p.add_argument("--scene", default="apartment", help="the training and held-out episodes' scene")
-    p.add_argument("--episodes", type=int, default=8, help="training episodes (the same every update)")
+    p.add_argument("--episodes", type=int, default=8, help="training episodes per update")
     p.add_argument("--episode-seed", type=int, default=7, help="their sampler seed")
+    p.add_argument("--fresh-episodes", action="store_true",
+                   help="sample new training episodes every update (sampler seed --episode-seed + update) "
+                        "instead of the same ones")
     p.add_argument("--holdout-episodes", type=int, default=16)
     p.add_argument("--holdout-seed", type=int, default=1007, help="the held-out episodes' sampler seed")
     p.add_argument("--group", type=int, default=4, help="rollouts per episode (G)")
     p.add_argument("--temperature", type=float, default=1.0)
-    p.add_argument("--max-calls", type=int, default=10, help="VLM calls before a rollout is cut off")
+    p.add_argument("--max-calls", type=int, default=12, help="VLM calls before a rollout is cut off")
     p.add_argument("--seed", type=int, default=1, help="the policy's initial weights and the rollouts' seeds")
     p.add_argument("--lr", type=float, default=0.01, help="Adam's learning rate")
     p.add_argument("--steps", type=int, default=2, help="Adam steps on each update's batch")
@@ -253,6 +286,8 @@ def parse_args(argv):
     for name in ("updates", "episodes", "holdout_episodes", "group", "max_calls", "steps"):
         if getattr(args, name) < (0 if name in ("updates", "holdout_episodes") else 1):
             p.error("--%s is too small" % name.replace("_", "-"))
+    if args.fresh_episodes and args.episode_seed <= args.holdout_seed < args.episode_seed + args.updates:
+        p.error("--holdout-seed is among the fresh training episodes' seeds")
     if not os.access(args.sim, os.X_OK):
         p.error("no robostral-sim at %s (build it, or pass --sim)" % args.sim)
     return args
@@ -306,8 +341,12 @@ def main(argv=None):
         for update in range(args.updates):
             t0 = time.monotonic()
             wait_for_update(url, update)
-            figures = rollouts(args.sim, url, train_episodes, folder, args.group, args.temperature,
-                               args.seed * 100003 + update, args.max_calls, log)
+            if args.fresh_episodes:
+                figures = rollouts(args.sim, url, str(args.episodes), folder, args.group, args.temperature,
+                                   args.episode_seed + update, args.max_calls, log, scene=args.scene)
+            else:
+                figures = rollouts(args.sim, url, train_episodes, folder, args.group, args.temperature,
+                                   args.seed * 100003 + update, args.max_calls, log)
             t1 = time.monotonic()
             batch = load_batch(folder)
             loss, gap, clip_fraction = cispo_update(policy, optimizer, batch, args.temperature, args.eps_low,
