@@ -7,7 +7,8 @@ endforeach()
 foreach(folder core rt drivers controllers platforms planner policy daemon sim systemd)
   add_subdirectory(integration/${folder})
 endforeach()
-add_subdirectory(unit/tools)  # Python: tools/rl
+add_subdirectory(unit/tools)  # Python: tools/rl, tools/vlm, tools/policy
+add_subdirectory(integration/tools)  # Python with processes: tools/rl's toy loop
 # A sanitized build leaves out the benchmarks (its timings mean nothing) and the qemu test (the guest
 # has no sanitizer runtime).
 if(ROBOSTRAL_SANITIZE STREQUAL "")
