@@ -183,13 +183,11 @@ def wait_for_update(url, update, timeout_s=30.0):
         time.sleep(0.05)
 
 
-def rollouts(sim, url, episodes, out, group, temperature, seed, max_calls, log, scene=None):
-    """One `robostral-sim rollouts` run into `out` (emptied first); `episodes` a file, or a count
-    sampled in `scene` with `seed` (which then also seeds the calls)."""
+def rollouts(sim, url, episodes, out, group, temperature, seed, max_calls, log):
+    """One `robostral-sim rollouts` run of an episode file into `out` (emptied first)."""
     shutil.rmtree(out, ignore_errors=True)  # the folder holds one run: no frames left from the last
     run_sim(sim, ["rollouts", "--vlm", url, "--episodes", episodes, "--group", group, "--temperature", temperature,
-                  "--seed", seed, "--max-calls", max_calls, "--out", out] + (["--scene", scene] if scene else []),
-            log)
+                  "--seed", seed, "--max-calls", max_calls, "--out", out], log)
     return rollout_figures(out)
 
 
@@ -341,12 +339,13 @@ def main(argv=None):
         for update in range(args.updates):
             t0 = time.monotonic()
             wait_for_update(url, update)
-            if args.fresh_episodes:
-                figures = rollouts(args.sim, url, str(args.episodes), folder, args.group, args.temperature,
-                                   args.episode_seed + update, args.max_calls, log, scene=args.scene)
-            else:
-                figures = rollouts(args.sim, url, train_episodes, folder, args.group, args.temperature,
-                                   args.seed * 100003 + update, args.max_calls, log)
+            episodes = train_episodes
+            if args.fresh_episodes:  # the same sampler as the held-out set's, a new seed each update
+                episodes = os.path.join(args.out, "update-episodes.jsonl")
+                run_sim(args.sim, ["episodes", "--scene", args.scene, "--count", args.episodes, "--seed",
+                                   args.episode_seed + update, "--out", episodes], log)
+            figures = rollouts(args.sim, url, episodes, folder, args.group, args.temperature,
+                               args.seed * 100003 + update, args.max_calls, log)
             t1 = time.monotonic()
             batch = load_batch(folder)
             loss, gap, clip_fraction = cispo_update(policy, optimizer, batch, args.temperature, args.eps_low,
