@@ -32,7 +32,7 @@ if(ROBOSTRAL_TORCH AND Torch_FOUND)
   robostral_library(robostral_policy_torchscript
     SOURCES torchscript_denoiser.cpp
     PUBLIC robostral_core
-    PRIVATE ${TORCH_LIBRARIES})
+    PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
   set_target_properties(robostral_policy_torchscript PROPERTIES POSITION_INDEPENDENT_CODE ON)
   robostral_plugin(robostral_torchscript torchscript_plugin.cpp robostral_policy_torchscript)
   target_compile_definitions(robostral_policy PRIVATE

@@ -1,6 +1,6 @@
 // The denoiser: the network of the diffusion policy behind one interface, so the sampler does not
 // know the backend (TorchScript here; ONNX or TensorRT could follow). The I/O contract is in
-// docs/policy.md: per chunk the conditioning (waypoint, robot, odometry delta, two frames), per
+// docs/policy.md: per chunk the conditioning (waypoint, robot and its limits, motion, two frames), per
 // sampler step the noisy actions [N, 3] and the training timestep, out the prediction [N, 3].
 #pragma once
 
@@ -17,8 +17,11 @@ struct DiffusionConditioning {
   // (visible, u / width, v / height, dx, dy, dθ): u, v normalised to the context image; visible = 1
   // for a point waypoint whose pixel lies in the image, else 0 with u = v = 0.
   std::array<float, 6> waypoint{};
-  std::array<float, 2> robot{};     // (height, radius), m
-  std::array<float, 3> odometry{};  // the base now relative to the base at the context frame (x, y, θ)
+  // (height, radius) in m; the maximum (vx, vy, ωz), vy = 0 on a robot that cannot move sideways.
+  std::array<float, 5> robot{};
+  // The base now relative to the base at the context frame (x, y, θ), then its body velocity now
+  // (vx, vy, ωz): the chunk starts from it.
+  std::array<float, 6> odometry{};
   int image_width = 0;
   int image_height = 0;
   std::vector<float> context_image;  // [3, H, W], RGB, normalised (docs/policy.md)

@@ -62,10 +62,19 @@ Status DiffusionPolicy::build_conditioning(const PolicyInput& input, Timestamp t
                 static_cast<float>(wp.dx_m),
                 static_cast<float>(wp.dy_m),
                 static_cast<float>(wrap_angle(wp.dtheta_rad))};
-  c.robot = {static_cast<float>(robot_.height_m), static_cast<float>(robot_.radius_m)};
+  c.robot = {static_cast<float>(robot_.height_m), static_cast<float>(robot_.radius_m),
+             static_cast<float>(limits_.vx.max_velocity),
+             robot_.holonomic ? static_cast<float>(limits_.vy.max_velocity) : 0.0f,
+             static_cast<float>(limits_.wz.max_velocity)};
   auto delta = odometry_delta(*input.history, wp.context_time, t0, seconds(config_.odometry_tolerance_s));
   if (!delta) return delta.status();
-  c.odometry = {static_cast<float>(delta->x), static_cast<float>(delta->y), static_cast<float>(delta->theta)};
+  const Twist2& v = input.base.twist;
+  c.odometry = {static_cast<float>(delta->x),
+                static_cast<float>(delta->y),
+                static_cast<float>(delta->theta),
+                static_cast<float>(v.vx),
+                robot_.holonomic ? static_cast<float>(v.vy) : 0.0f,
+                static_cast<float>(v.wz)};
   if (Status s = frame_tensor_.convert(input.context_frame->image, c.context_image); !s) {
     return Status(s.code(), "context frame " + std::to_string(input.context_frame->id) + ": " + s.message());
   }

@@ -7,6 +7,7 @@
 #include <torch/script.h>
 
 #include <exception>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,22 @@ Status torch_error(const TorchScriptOptions& options, const std::exception& e) {
   // libtorch appends a C++ backtrace to its messages; the first line says what went wrong.
   if (const auto eol = what.find('\n'); eol != std::string::npos) what.resize(eol);
   return Status(StatusCode::kInternal, "TorchScript model " + options.path + ": " + what);
+}
+
+// tools/policy/train.py stores what the model expects in this extra file. A model of another
+// contract would fail only at its first call, so it is refused at load; a model without the file
+// (hand-made, or another trainer's) is taken at its word.
+constexpr const char* kMetadataFile = "robostral_policy.json";
+constexpr const char* kContractFormat = "robostral-policy-model/2";
+
+Status check_contract(const std::string& path, const std::string& metadata) {
+  if (metadata.empty()) return Status::ok();
+  const auto json = nlohmann::json::parse(metadata, nullptr, /*allow_exceptions=*/false);
+  const std::string format = json.is_object() ? json.value("format", "") : "";
+  if (format == kContractFormat) return Status::ok();
+  return Status(StatusCode::kInvalidArgument,
+                "TorchScript model " + path + " was trained for the I/O contract '" + format + "', not " +
+                    kContractFormat + " (docs/policy.md): retrain it with tools/policy/train.py");
 }
 
 torch::Tensor tensor_of(const float* data, std::vector<std::int64_t> shape, const torch::Device& device) {
@@ -59,7 +76,9 @@ Result<std::unique_ptr<TorchScriptDenoiser>> TorchScriptDenoiser::load(const Tor
       return Status(StatusCode::kInvalidArgument,
                     "policy.diffusion.device must be cpu or cuda, got '" + options.device + "'");
     }
-    impl->module = torch::jit::load(options.path, impl->device);
+    torch::jit::ExtraFilesMap extra{{kMetadataFile, ""}};
+    impl->module = torch::jit::load(options.path, impl->device, extra);
+    if (Status s = check_contract(options.path, extra[kMetadataFile]); !s) return s;
     impl->module.eval();
     if (!impl->module.find_method("forward")) {
       return Status(StatusCode::kInvalidArgument, "TorchScript model " + options.path + " has no forward()");
@@ -86,8 +105,8 @@ Status TorchScriptDenoiser::condition(const DiffusionConditioning& c) {
                     "conditioning images are not [3, " + std::to_string(h) + ", " + std::to_string(w) + "]");
     }
     impl_->inputs[2] = tensor_of(c.waypoint.data(), {1, 6}, d);
-    impl_->inputs[3] = tensor_of(c.robot.data(), {1, 2}, d);
-    impl_->inputs[4] = tensor_of(c.odometry.data(), {1, 3}, d);
+    impl_->inputs[3] = tensor_of(c.robot.data(), {1, static_cast<std::int64_t>(c.robot.size())}, d);
+    impl_->inputs[4] = tensor_of(c.odometry.data(), {1, static_cast<std::int64_t>(c.odometry.size())}, d);
     impl_->inputs[5] = tensor_of(c.context_image.data(), {1, 3, h, w}, d);
     impl_->inputs[6] = tensor_of(c.current_image.data(), {1, 3, h, w}, d);
   } catch (const std::exception& e) {

@@ -202,7 +202,8 @@ class ReferenceDiT(nn.Module):
         self.image_pos = nn.Parameter(torch.zeros(1, tokens, WIDTH))
         self.frame_kind = nn.Parameter(torch.zeros(2, WIDTH))  # context vs current frame
         self.time_mlp = nn.Sequential(nn.Linear(WIDTH, WIDTH), nn.SiLU(), nn.Linear(WIDTH, WIDTH))
-        self.cond_mlp = nn.Sequential(nn.Linear(6 + 2 + 3, WIDTH), nn.SiLU(), nn.Linear(WIDTH, WIDTH))
+        # waypoint (6), robot (5), odometry (6): contract 2
+        self.cond_mlp = nn.Sequential(nn.Linear(6 + 5 + 6, WIDTH), nn.SiLU(), nn.Linear(WIDTH, WIDTH))
         self.blocks = nn.ModuleList([AdaLNZeroBlock(WIDTH, HEADS) for _ in range(DEPTH)])
         self.final_norm = nn.LayerNorm(WIDTH, elementwise_affine=False, eps=1e-6)
         self.final_modulation = nn.Sequential(nn.SiLU(), nn.Linear(WIDTH, 2 * WIDTH))
@@ -228,6 +229,13 @@ class ReferenceDiT(nn.Module):
         return self.action_out(x)
 
 
+class OlderContractModel(nn.Module):
+    """A model that says it was trained for contract 1 (robot [1, 2], odometry [1, 3]): the loader refuses it."""
+
+    def forward(self, noisy_actions, timestep, waypoint, robot, odometry, context_image, current_image):
+        return noisy_actions
+
+
 def seeded_weights(model):
     gen = torch.Generator().manual_seed(SEED)
     with torch.no_grad():
@@ -242,8 +250,8 @@ def network_inputs(rng):
         noisy_actions=rng.standard_normal((1, POSES, 3)).astype(np.float32),
         timestep=np.array([37.0], dtype=np.float32),
         waypoint=np.array([[1.0, 0.55, 0.7, 1.8, -0.3, 0.4]], dtype=np.float32),
-        robot=np.array([[0.9, 0.3]], dtype=np.float32),
-        odometry=np.array([[0.25, 0.02, 0.05]], dtype=np.float32),
+        robot=np.array([[0.9, 0.3, 0.45, 0.45, 1.0]], dtype=np.float32),
+        odometry=np.array([[0.25, 0.02, 0.05, 0.3, 0.0, 0.1]], dtype=np.float32),
         context_image=rng.standard_normal((1, 3, IMAGE_H, IMAGE_W)).astype(np.float32),
         current_image=rng.standard_normal((1, 3, IMAGE_H, IMAGE_W)).astype(np.float32),
     )
@@ -271,6 +279,10 @@ def main():
     scripted = torch.jit.script(model)
     scripted.save(os.path.join(OUT_DIR, "reference_dit.pt"))
     loaded = torch.jit.load(os.path.join(OUT_DIR, "reference_dit.pt"))
+
+    torch.jit.script(OlderContractModel()).save(
+        os.path.join(OUT_DIR, "older_contract.pt"),
+        _extra_files={"robostral_policy.json": json.dumps(dict(format="robostral-policy-model/1"))})
 
     inputs = network_inputs(rng)
     output = run_model(loaded, inputs)

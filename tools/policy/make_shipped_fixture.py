@@ -56,8 +56,8 @@ def main():
     rng = np.random.default_rng(SEED)
     inputs = dict(
         waypoint=np.array([[1.0, 0.55, 0.62, 2.1, -0.4, 0.3]], dtype=np.float32),
-        robot=np.array([[0.9, 0.3]], dtype=np.float32),
-        odometry=np.array([[0.25, 0.02, 0.05]], dtype=np.float32),
+        robot=np.array([[0.9, 0.3, 0.45, 0.45, 1.0]], dtype=np.float32),
+        odometry=np.array([[0.25, 0.02, 0.05, 0.3, 0.0, 0.1]], dtype=np.float32),
         context_image=rng.standard_normal((1, 3, height, width)).astype(np.float32),
         current_image=rng.standard_normal((1, 3, height, width)).astype(np.float32),
     )

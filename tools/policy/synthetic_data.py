@@ -56,7 +56,8 @@ def make_sample(rng, width, height, poses, horizon_s):
     holonomic = bool(rng.random() < 0.5)
     # The target: constant speed (0.5–1.2 m/s, slower for wider robots) toward the goal, turning
     # toward its bearing; every step is relative to the previous pose.
-    speed = min(1.2 - radius_m, dist / horizon_s)
+    max_speed = 1.2 - radius_m
+    speed = min(max_speed, dist / horizon_s)
     dt = horizon_s / poses
     turn = bearing / poses
     actions = []
@@ -76,6 +77,9 @@ def make_sample(rng, width, height, poses, horizon_s):
         "odometry": odometry,
         "actions": actions,
         "holonomic": holonomic,
+        "velocity": [speed, 0.0, turn * poses / horizon_s],  # the chunk goes on at the speed it has
+        "limits": {"vx": [max_speed, 1.0, 1.5], "vy": [max_speed if holonomic else 0.0, 1.0, 1.5],
+                   "wz": [1.5, 3.0, 4.0]},
         "scene": "synthetic",
         "episode": int(rng.integers(0, 1000)),
         "perturbation": str(rng.choice(["none", "off_path", "near_wall", "turned_away"])),

@@ -42,7 +42,12 @@ except ImportError:  # pragma: no cover
     Image = None
 
 DATA_FORMAT = "robostral-policy/1"
-CHECKPOINT_VERSION = 1
+# Contract 2 (docs/policy.md): the robot token carries the base's speed limits and the odometry token
+# its velocity, so a chunk is timed for the robot that drives it.
+MODEL_FORMAT = "robostral-policy-model/2"
+ROBOT_FEATURES = 5   # height, radius, max vx, max vy (0: cannot slide), max ωz
+MOTION_FEATURES = 6  # odometry context → current (x, y, θ), body velocity at the current frame (vx, vy, ωz)
+CHECKPOINT_VERSION = 2
 IMAGE_MEAN = (0.485, 0.456, 0.406)  # policy.diffusion.image_mean / image_std defaults (policy/policy_config.hpp)
 IMAGE_STD = (0.229, 0.224, 0.225)
 ARCH_KEYS = ("poses", "image_width", "image_height", "patch", "width", "depth", "heads", "mlp_ratio")
@@ -132,15 +137,15 @@ class PolicyDiT(nn.Module):
         self.action_in = nn.Linear(3, width)
         self.action_pos = nn.Parameter(torch.randn(1, poses, width) * 0.02)
         self.waypoint_in = nn.Linear(6, width)
-        self.robot_in = nn.Linear(2, width)
-        self.odometry_in = nn.Linear(3, width)
+        self.robot_in = nn.Linear(ROBOT_FEATURES, width)
+        self.odometry_in = nn.Linear(MOTION_FEATURES, width)
         self.cond_kind = nn.Parameter(torch.randn(3, width) * 0.02)
         self.patch = nn.Conv2d(3, width, patch, stride=patch)
         tokens = (image_height // patch) * (image_width // patch)
         self.image_pos = nn.Parameter(torch.randn(1, tokens, width) * 0.02)
         self.frame_kind = nn.Parameter(torch.randn(2, width) * 0.02)
         self.time_mlp = nn.Sequential(nn.Linear(width, width), nn.SiLU(), nn.Linear(width, width))
-        self.cond_mlp = nn.Sequential(nn.Linear(6 + 2 + 3, width), nn.SiLU(), nn.Linear(width, width))
+        self.cond_mlp = nn.Sequential(nn.Linear(6 + ROBOT_FEATURES + MOTION_FEATURES, width), nn.SiLU(), nn.Linear(width, width))
         self.blocks = nn.ModuleList([AdaLNZeroBlock(width, heads, mlp_ratio) for _ in range(depth)])
         self.final_norm = nn.LayerNorm(width, elementwise_affine=False, eps=1e-6)
         self.final_modulation = nn.Sequential(nn.SiLU(), nn.Linear(width, 2 * width))
@@ -186,6 +191,18 @@ def build_model(arch):
 
 # ---------------------------------------------------------------------------------------------
 # Data: docs/policy.md "Training data".
+
+
+def robot_features(sample):
+    """The robot token: the sample's size and the maximum velocities of its `limits`."""
+    limits = sample["limits"]
+    vy = limits["vy"][0] if sample["holonomic"] else 0.0
+    return [*sample["robot"], limits["vx"][0], vy, limits["wz"][0]]
+
+
+def motion_features(sample):
+    """The odometry token: the motion since the context frame and the velocity the chunk starts from."""
+    return [*sample["odometry"], *sample["velocity"]]
 
 
 def read_dataset(root):
@@ -317,8 +334,8 @@ class ShardStream(torch.utils.data.IterableDataset):
         return dict(
             actions=actions / self.action_scale,
             waypoint=torch.tensor(sample["waypoint"], dtype=torch.float32),
-            robot=torch.tensor(sample["robot"], dtype=torch.float32),
-            odometry=torch.tensor(sample["odometry"], dtype=torch.float32),
+            robot=torch.tensor(robot_features(sample), dtype=torch.float32),
+            odometry=torch.tensor(motion_features(sample), dtype=torch.float32),
             context_image=decode_image(parts["context.jpg"], self.image_width, self.image_height, self.mean, self.std),
             current_image=decode_image(parts["current.jpg"], self.image_width, self.image_height, self.mean, self.std))
 
@@ -536,7 +553,7 @@ def export(model, arch, args, meta, path):
     """Scripts `model` (CPU, eval), saves it with metadata, reloads it and checks one contract call."""
     model = copy.deepcopy(model).cpu().eval()
     scripted = torch.jit.script(model)
-    metadata = dict(format="robostral-policy-model/1", arch=arch, action_scale=list(args.action_scale),
+    metadata = dict(format=MODEL_FORMAT, arch=arch, action_scale=list(args.action_scale),
                     action_steps="incremental", prediction="epsilon", beta_schedule=args.beta_schedule,
                     train_timesteps=args.train_timesteps, image_width=args.image_width,
                     image_height=args.image_height, image_mean=list(IMAGE_MEAN), image_std=list(IMAGE_STD),
@@ -553,8 +570,8 @@ def export(model, arch, args, meta, path):
 def contract_inputs(poses, width, height, batch=1):
     g = torch.Generator().manual_seed(0)
     return (torch.randn(batch, poses, 3, generator=g), torch.full((batch,), 37.0),
-            torch.tensor([[1.0, 0.55, 0.7, 1.8, -0.3, 0.4]]).repeat(batch, 1), torch.tensor([[0.9, 0.3]]).repeat(batch, 1),
-            torch.tensor([[0.25, 0.02, 0.05]]).repeat(batch, 1), torch.randn(batch, 3, height, width, generator=g),
+            torch.tensor([[1.0, 0.55, 0.7, 1.8, -0.3, 0.4]]).repeat(batch, 1), torch.tensor([[0.9, 0.3, 0.45, 0.45, 1.0]]).repeat(batch, 1),
+            torch.tensor([[0.25, 0.02, 0.05, 0.3, 0.0, 0.1]]).repeat(batch, 1), torch.randn(batch, 3, height, width, generator=g),
             torch.randn(batch, 3, height, width, generator=g))
 
 

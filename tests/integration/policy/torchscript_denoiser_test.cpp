@@ -173,6 +173,19 @@ TEST(TorchScriptDenoiser, AMissingModelFileNamesTheFileAndTheKey) {
   EXPECT_NE(denoiser.status().message().find("policy.diffusion.model_path"), std::string::npos);
 }
 
+// A model trained for the earlier contract would fail at every call; it is refused at start-up.
+TEST(TorchScriptDenoiser, AModelOfAnotherContractIsRefusedAtLoad) {
+  REQUIRE_TORCH();
+  TorchScriptOptions options;
+  options.path = policy_data("older_contract.pt");
+  auto denoiser = TorchScriptDenoiser::load(options);
+  ASSERT_FALSE(denoiser.is_ok());
+  EXPECT_NE(denoiser.status().message().find("older_contract.pt"), std::string::npos);
+  EXPECT_NE(denoiser.status().message().find("'robostral-policy-model/1', not robostral-policy-model/2"),
+            std::string::npos)
+      << denoiser.status().to_string();
+}
+
 TEST(TorchScriptDenoiser, WithoutLibtorchLoadingSaysHowToGetIt) {
   if (TorchScriptDenoiser::available()) GTEST_SKIP() << "this build has libtorch";
   TorchScriptOptions options;

@@ -111,6 +111,7 @@ struct Scene {
     input.waypoint = &waypoint;
     input.base.stamp = seconds(2.0);
     input.base.pose = {1.5, 2.0, 0.1};
+    input.base.twist = {0.4, 0.05, 0.2};
     input.history = &history;
     input.context_frame = frame(10, seconds(1.0));
     input.current_frame = frame(20, seconds(2.0));
@@ -154,9 +155,15 @@ TEST(DiffusionPolicy, ConditionsTheNetworkOnWaypointRobotOdometryAndFrames) {
   EXPECT_FLOAT_EQ(c.waypoint[5], 0.3f);
   EXPECT_FLOAT_EQ(c.robot[0], 0.9f);
   EXPECT_FLOAT_EQ(c.robot[1], 0.3f);
+  EXPECT_FLOAT_EQ(c.robot[2], 0.5f);  // the platform's maximum vx, vy and ωz (test_limits)
+  EXPECT_FLOAT_EQ(c.robot[3], 0.4f);
+  EXPECT_FLOAT_EQ(c.robot[4], 1.5f);
   EXPECT_NEAR(c.odometry[0], 0.5, 1e-6);  // the base now, seen from the base at the context frame
   EXPECT_NEAR(c.odometry[1], 0.0, 1e-6);
   EXPECT_NEAR(c.odometry[2], 0.1, 1e-6);
+  EXPECT_FLOAT_EQ(c.odometry[3], 0.4f);  // the measured velocity the chunk starts from
+  EXPECT_FLOAT_EQ(c.odometry[4], 0.05f);
+  EXPECT_FLOAT_EQ(c.odometry[5], 0.2f);
   EXPECT_EQ(c.context_image.size(), 3u * 16u * 12u);
   EXPECT_EQ(c.current_image.size(), 3u * 16u * 12u);
   EXPECT_EQ(chunk.t0, seconds(2.0));  // the current frame's time
@@ -216,6 +223,20 @@ TEST(DiffusionPolicy, DifferentialPlatformsGetNoLateralStep) {
   ASSERT_TRUE(policy->plan(scene.input, chunk).is_ok());
   for (std::size_t i = 0; i < chunk.count; ++i) EXPECT_NEAR(step_twist(chunk, i).vy, 0.0, 1e-9);
   EXPECT_NEAR(chunk.poses[29].theta, 0.3, 1e-5);
+}
+
+// The network is told a differential base cannot slide, whatever the vy limit and the measured vy.
+TEST(DiffusionPolicy, DifferentialPlatformsAreConditionedWithoutLateralMotion) {
+  ManualClock clock(seconds(2.0));
+  auto denoiser = std::make_unique<FixedSampleDenoiser>(std::array<float, 3>{0.2f, 0.0f, 0.0f});
+  FixedSampleDenoiser* fake = denoiser.get();
+  auto policy = make(std::move(denoiser), clock, false);
+  Scene scene;
+  ActionChunk chunk;
+  ASSERT_TRUE(policy->plan(scene.input, chunk).is_ok());
+  EXPECT_FLOAT_EQ(fake->last.robot[3], 0.0f);
+  EXPECT_FLOAT_EQ(fake->last.odometry[4], 0.0f);
+  EXPECT_FLOAT_EQ(fake->last.robot[2], 0.5f);
 }
 
 struct FallbackCase {

@@ -105,10 +105,13 @@ class PolicyTrainTest(unittest.TestCase):
         # The contract: seven float32 inputs, B = 1, → [1, N, 3] float32.
         extra = {"robostral_policy.json": ""}
         model = torch.jit.load(self.out("smoke/model.pt"), _extra_files=extra)
-        self.assertEqual(json.loads(extra["robostral_policy.json"])["action_scale"], [0.05, 0.05, 0.1])
+        metadata = json.loads(extra["robostral_policy.json"])
+        self.assertEqual(metadata["action_scale"], [0.05, 0.05, 0.1])
+        self.assertEqual(metadata["format"], "robostral-policy-model/2")  # what the daemon's loader checks
+        # Contract 2: robot = size and maximum velocities, odometry = motion since the context and velocity.
         inputs = (torch.randn(1, 30, 3), torch.tensor([42.0]), torch.tensor([[1.0, 0.5, 0.6, 1.5, 0.2, 0.1]]),
-                  torch.tensor([[0.9, 0.3]]), torch.tensor([[0.1, 0.0, 0.02]]), torch.randn(1, 3, 12, 16),
-                  torch.randn(1, 3, 12, 16))
+                  torch.tensor([[0.9, 0.3, 0.45, 0.45, 1.0]]), torch.tensor([[0.1, 0.0, 0.02, 0.3, 0.0, 0.1]]),
+                  torch.randn(1, 3, 12, 16), torch.randn(1, 3, 12, 16))
         with torch.no_grad():
             out = model(*inputs)
         self.assertEqual(tuple(out.shape), (1, 30, 3))
