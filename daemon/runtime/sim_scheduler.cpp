@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <thread>
+#include <utility>
 
 namespace robostral {
 namespace {
@@ -16,7 +17,7 @@ Duration period_of(double rate_hz) {
 SimScheduler::SimScheduler(Runtime& runtime, ManualClock& clock, SimSchedulerConfig config)
     : runtime_(runtime),
       clock_(clock),
-      config_(config),
+      config_(std::move(config)),
       control_period_(period_of(runtime.config().rt.control.rate_hz)),
       policy_period_(period_of(runtime.config().rt.policy.rate_hz)),
       camera_period_(period_of(runtime.config().camera.fps)),

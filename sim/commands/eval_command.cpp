@@ -205,7 +205,7 @@ std::string eval_options_error(const EvalOptions& options) {
   if (options.policy_time != "wall" && options.policy_time != "simulated")
     return "--policy-time must be wall or simulated, not '" + options.policy_time + "'";
   if (options.max_calls < 1) return "--max-calls must be at least 1";
-  if (const std::string error = served_vlm_error(options.vlm); !error.empty()) return error;
+  if (std::string error = served_vlm_error(options.vlm); !error.empty()) return error;
   if (!(options.fov_error > -0.9 && options.fov_error < 2.0))
     return "--fov-error must be a fraction between -0.9 and 2, not " + std::to_string(options.fov_error);
   if (const std::optional<std::size_t> count = episode_count(options.episodes))

@@ -65,7 +65,7 @@ CLI::App* add_rollouts_command(CLI::App& app, RolloutsOptions& o) {
 
 std::string rollouts_options_error(const RolloutsOptions& o) {
   if (o.vlm.url.empty()) return "--vlm URL is required";
-  if (const std::string error = served_vlm_error(o.vlm); !error.empty()) return error;
+  if (std::string error = served_vlm_error(o.vlm); !error.empty()) return error;
   if (o.out.empty()) return "--out DIR is required";
   if (o.group < 1 || o.group > 1000) return "--group must be 1 to 1000";
   if (!(o.temperature >= 0.0 && o.temperature <= 2.0))

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numbers>
+#include <utility>
 
 #include "daemon/recording/recording_part.hpp"
 #include "daemon/runtime/make_runtime_policy.hpp"
@@ -167,7 +168,7 @@ Result<EpisodeResult> run_episode_full(const Episode& episode, const EpisodeRunO
       horizontal_fov_rad(runtime.config().camera.geometry.intrinsics) * 180.0 / std::numbers::pi;
   SimSchedulerConfig scheduling = options.scheduler;
   if (measured != nullptr) scheduling.call_latency = [measured] { return measured->wait_for_call(); };
-  SimScheduler scheduler(runtime, clock, scheduling);
+  SimScheduler scheduler(runtime, clock, std::move(scheduling));
   EpisodeTrace trace(seconds(options.trajectory_step_s), clock.now());
   planner::PlannerCounters seen;
   scheduler.set_before_control([&](Timestamp now) {

@@ -236,11 +236,12 @@ std::string vlm_outcome_note(const std::vector<ModeResults>& runs) {
   std::string out;
   for (const ModeResults& run : runs) {
     planner::PlannerCounters total;
-    std::uint64_t unanswered = 0;
+    std::uint64_t unanswered = 0;  // in flight at an episode's end, or cancelled
     for (const EpisodeResult& r : run.results) {
       add_counts(r.vlm.counts, total);
       unanswered += r.vlm.unanswered;
     }
+    unanswered += total.cancelled;
     if (total.successes == total.calls) continue;
     std::string reasons;
     for (std::size_t k = 0; k < planner::kRejectReasonCount; ++k) {

@@ -48,7 +48,7 @@ Result<planner::VlmExchange> PlannerDriver::call(cv::Mat image) {
   // The transport's own time-out (planner.timeout_s) ends every call; the planner's worker thread
   // makes it, this one waits.
   while (planner_.call_in_flight()) {
-    std::this_thread::sleep_for(std::chrono::microseconds(100));
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
     planner_.step(now_);
   }
   std::vector<planner::VlmExchange> exchanges;

@@ -137,6 +137,7 @@ class ShardRun {
 
   Status write_group(std::vector<Rollout>& rollouts) {
     std::vector<double> rewards;
+    rewards.reserve(rollouts.size());
     for (const Rollout& r : rollouts) rewards.push_back(rollout_reward(r.result.metrics.navigation_error_m));
     const std::vector<double> advantages = group_advantages(rewards);
     for (std::size_t g = 0; g < rollouts.size(); ++g) {

@@ -8,7 +8,7 @@ namespace robostral::sim::rollouts {
 std::string with_sampling_fields(const std::string& body, std::uint64_t seed) {
   const std::size_t close = body.find_last_of('}');
   if (close == std::string::npos) return body;
-  return body.substr(0, close) + ",\"logprobs\":true,\"seed\":" + std::to_string(seed) + body.substr(close);
+  return body.substr(0, close) + R"(,"logprobs":true,"seed":)" + std::to_string(seed) + body.substr(close);
 }
 
 std::uint64_t call_seed(std::uint64_t run_seed, std::uint64_t episode, int rollout, int call) {

@@ -57,7 +57,7 @@ std::vector<nlohmann::json> lines_of(const fs::path& path) {
 
 // A configuration whose planner gives up on a call after 0.3 s, without retries.
 fs::path short_timeout_config() {
-  const fs::path path = scratch_path("eval_vlm_config") += ".yaml";
+  fs::path path = scratch_path("eval_vlm_config") += ".yaml";
   std::ofstream(path) << "planner:\n  timeout_s: 0.3\n  max_retries: 0\n";
   return path;
 }

@@ -120,6 +120,7 @@ TEST(OrderedByScene, GroupsEachScenesEpisodesInFirstAppearanceOrder) {
   }
   const std::vector<Episode> ordered = ordered_by_scene(episodes);
   std::vector<std::uint64_t> ids;
+  ids.reserve(ordered.size());
   for (const Episode& e : ordered) ids.push_back(e.id);
   EXPECT_EQ(ids, (std::vector<std::uint64_t>{0, 2, 1, 4, 3}));
 }
