@@ -31,6 +31,22 @@ std::string_view to_string(ProjectionFailure failure) {
   return "unknown";
 }
 
+Eigen::Matrix3d base_from_camera_body(const CameraMount& m) {
+  return (Eigen::AngleAxisd(m.yaw_rad, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(m.pitch_rad, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(m.roll_rad, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Matrix3d camera_body_from_optical() {
+  // Optical axes expressed in the body frame: x right = -y, y down = -z, z forward = x.
+  Eigen::Matrix3d body_from_optical;
+  body_from_optical << 0.0, 0.0, 1.0,  //
+      -1.0, 0.0, 0.0,                  //
+      0.0, -1.0, 0.0;
+  return body_from_optical;
+}
+
 Result<CameraModel> CameraModel::create(const CameraGeometry& geometry) {
   const CameraIntrinsics& in = geometry.intrinsics;
   if (in.width <= 0 || in.height <= 0) {
@@ -62,17 +78,7 @@ Result<CameraModel> CameraModel::create(const CameraGeometry& geometry) {
   CameraModel model;
   model.geometry_ = geometry;
   const CameraMount& m = geometry.mount;
-  // Body frame of the camera (x along the optical axis, y left, z up) in the base frame.
-  const Eigen::Matrix3d base_from_body = (Eigen::AngleAxisd(m.yaw_rad, Eigen::Vector3d::UnitZ()) *
-                                          Eigen::AngleAxisd(m.pitch_rad, Eigen::Vector3d::UnitY()) *
-                                          Eigen::AngleAxisd(m.roll_rad, Eigen::Vector3d::UnitX()))
-                                             .toRotationMatrix();
-  // Optical axes expressed in the body frame: x right = -y, y down = -z, z forward = x.
-  Eigen::Matrix3d body_from_optical;
-  body_from_optical << 0.0, 0.0, 1.0,  //
-      -1.0, 0.0, 0.0,                  //
-      0.0, -1.0, 0.0;
-  model.base_from_optical_ = base_from_body * body_from_optical;
+  model.base_from_optical_ = base_from_camera_body(m) * camera_body_from_optical();
   model.centre_ = {m.x_m, m.y_m, m.height_m};
   model.camera_matrix_ = (cv::Mat_<double>(3, 3) << in.fx, 0.0, in.cx, 0.0, in.fy, in.cy, 0.0, 0.0, 1.0);
   if (k > 0) {

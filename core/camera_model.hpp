@@ -48,6 +48,12 @@ struct CameraGeometry {
   double max_ground_range_m = 30.0;  // floor points farther than this count as missing the floor
 };
 
+// The camera's body frame (at the optical centre; x along the optical axis, y left, z up: ROS's
+// camera_link) in the base frame: the mount's yaw, then pitch, then roll.
+Eigen::Matrix3d base_from_camera_body(const CameraMount& mount);
+// The optical frame (x right, y down, z along the optical axis) in the body frame.
+Eigen::Matrix3d camera_body_from_optical();
+
 // Why a pixel has no floor point (or a point no pixel).
 enum class ProjectionFailure : std::uint8_t {
   kNone,

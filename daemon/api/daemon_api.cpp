@@ -71,16 +71,19 @@ Result<std::unique_ptr<DaemonApi>> DaemonApi::create(const ApiConfig& config, Ru
   std::unique_ptr<DaemonApi> api(new DaemonApi(config, runtime, std::move(instruct), std::move(hardware_id)));
   EndpointOpener open(participant);
   using dds::QosProfile;
-  open(api->instruction_in_, api::kInstructionTopic, QosProfile::kRosDefault);
-  open(api->cancel_in_, api::kCancelTopic, QosProfile::kRosDefault);
-  open(api->estop_in_, api::kEstopTopic, QosProfile::kRosDefault);
-  open(api->estop_release_in_, api::kEstopReleaseTopic, QosProfile::kRosDefault);
-  open(api->teleop_in_, api::kTeleopTopic, QosProfile::kSensorData);
-  open(api->odom_out_, config.odom_topic, QosProfile::kRosDefault);
-  open(api->plan_out_, api::kPlanTopic, QosProfile::kRosDefault);
-  open(api->waypoint_out_, api::kWaypointTopic, QosProfile::kRosDefault);
-  open(api->status_out_, api::kStatusTopic, QosProfile::kRosDefault);
-  open(api->diagnostics_out_, api::kDiagnosticsTopic, QosProfile::kRosDefault);
+  const auto ns = [&config](std::string_view topic) { return api::namespaced(config.ros_namespace, topic); };
+  open(api->instruction_in_, ns(api::kInstructionTopic), QosProfile::kRosDefault);
+  open(api->cancel_in_, ns(api::kCancelTopic), QosProfile::kRosDefault);
+  open(api->estop_in_, ns(api::kEstopTopic), QosProfile::kRosDefault);
+  open(api->estop_release_in_, ns(api::kEstopReleaseTopic), QosProfile::kRosDefault);
+  open(api->teleop_in_, ns(api::kTeleopTopic), QosProfile::kSensorData);
+  open(api->odom_out_, ns(config.odom_topic), QosProfile::kRosDefault);
+  open(api->plan_out_, ns(api::kPlanTopic), QosProfile::kRosDefault);
+  open(api->waypoint_out_, ns(api::kWaypointTopic), QosProfile::kRosDefault);
+  open(api->status_out_, ns(api::kStatusTopic), QosProfile::kRosDefault);
+  open(api->diagnostics_out_, ns(api::kDiagnosticsTopic), QosProfile::kRosDefault);
+  if (config.publish_tf) open(api->tf_out_, ns(api::kTfTopic), QosProfile::kRosDefault);
+  if (config.publish_tf_static) open(api->tf_static_out_, ns(api::kTfStaticTopic), QosProfile::kLatched);
   if (!open.status()) return open.status();
   std::shared_ptr<Observed> observed = api->observed_;
   runtime.add_telemetry_observer([observed](const ControlTelemetry& record) {
@@ -98,6 +101,7 @@ std::vector<dds_entity_t> DaemonApi::readers() const {
 void DaemonApi::step(Timestamp now) {
   observed_->diagnostics.on_io_step();
   take_commands(now);
+  publish_static_transforms(now);
   publish_odometry(now);
   publish_plan(now);
   publish_waypoint(now);
@@ -213,6 +217,20 @@ void DaemonApi::publish_odometry(Timestamp now) {
   const dds::msg::Odometry odom =
       api::odometry(snap.pose, snap.measured, stamp, config_.odom_frame, config_.base_frame);
   if (Status s = odom_out_.write(odom); !s) log_.log(now, spdlog::level::warn, "api-odom", s.message());
+  if (!config_.publish_tf) return;
+  const api::TfMessage tf({planar_transform(config_.odom_frame, config_.base_frame, snap.pose)}, stamp);
+  if (Status s = tf_out_.write(tf.message()); !s) log_.log(now, spdlog::level::warn, "api-tf", s.message());
+}
+
+void DaemonApi::publish_static_transforms(Timestamp now) {
+  if (!config_.publish_tf_static || static_published_) return;
+  static_published_ = true;
+  const auto mount = camera_mount_transforms(runtime_.config().camera.geometry.mount, config_.base_frame,
+                                             config_.camera_frame, config_.camera_optical_frame);
+  const api::TfMessage tf({mount.begin(), mount.end()}, dds::ros_now());
+  if (Status s = tf_static_out_.write(tf.message()); !s) {
+    log_.log(now, spdlog::level::warn, "api-tf-static", s.message());
+  }
 }
 
 void DaemonApi::publish_plan(Timestamp now) {

@@ -1,8 +1,12 @@
 // DaemonApi: the daemon's DDS API, an IoPart on the io thread (docs/architecture.md). It takes the
 // commands (/robostral/instruction, /cancel, /estop, /estop_release, /teleop), checks each one (size,
 // encoding, finite values, a per-topic rate limit; every reject counted by reason and logged rate-limited)
-// and hands it to the runtime; it publishes /odom, /robostral/plan, /robostral/waypoint, /robostral/status
-// and /diagnostics from the runtime's snapshot and the control telemetry.
+// and hands it to the runtime; it publishes /odom, /tf, /tf_static, /robostral/plan, /robostral/waypoint,
+// /robostral/status and /diagnostics from the runtime's snapshot and the control telemetry.
+// /tf carries odom → base_link with each /odom (api.publish_tf); /tf_static base_link → camera_link →
+// the optical frame from camera.mount once, transient-local as tf2_ros's static broadcaster, so a
+// tool started later gets it too (api.publish_tf_static). With api.namespace every topic is under it
+// (/robot1/odom, /robot1/tf, ...), so several robots share one domain.
 //
 // Commands are read with ROS 2's default (reliable) QoS so a one-shot message from robostral-nav is
 // not lost; teleop with the sensor-data profile (best effort), which matches any joystick node.
@@ -62,6 +66,7 @@ class DaemonApi final : public IoPart {
   void on_release(Timestamp now);
   bool reject(Timestamp now, api::RejectReason reason, const char* topic, const std::string& detail);
   void publish_odometry(Timestamp now);
+  void publish_static_transforms(Timestamp now);
   void publish_plan(Timestamp now);
   void publish_waypoint(Timestamp now);
   void publish_status(Timestamp now);
@@ -85,6 +90,9 @@ class DaemonApi final : public IoPart {
   dds::Writer<dds::msg::PoseStamped> waypoint_out_;
   dds::Writer<dds::msg::String> status_out_;
   dds::Writer<dds::msg::DiagnosticArray> diagnostics_out_;
+  dds::Writer<dds::msg::TFMessage> tf_out_;         // with api.publish_tf
+  dds::Writer<dds::msg::TFMessage> tf_static_out_;  // with api.publish_tf_static
+  bool static_published_ = false;
 
   api::TokenBucket instruction_bucket_;
   api::TokenBucket cancel_bucket_;

@@ -58,6 +58,29 @@ PathMessage::PathMessage(const ActionChunk& chunk, const Pose2& origin, std::int
   path_.poses._release = false;
 }
 
+TfMessage::TfMessage(std::vector<FrameTransform> transforms, const dds::msg::Time& stamp)
+    : transforms_(std::move(transforms)) {
+  stamped_.reserve(transforms_.size());
+  for (const FrameTransform& t : transforms_) {
+    dds::msg::TransformStamped out{};
+    out.header.stamp = stamp;
+    out.header.frame_id = text(t.parent);
+    out.child_frame_id = text(t.child);
+    out.transform.translation.x = t.translation.x();
+    out.transform.translation.y = t.translation.y();
+    out.transform.translation.z = t.translation.z();
+    out.transform.rotation.x = t.rotation.x();
+    out.transform.rotation.y = t.rotation.y();
+    out.transform.rotation.z = t.rotation.z();
+    out.transform.rotation.w = t.rotation.w();
+    stamped_.push_back(out);
+  }
+  message_.transforms._length = static_cast<std::uint32_t>(stamped_.size());
+  message_.transforms._maximum = message_.transforms._length;
+  message_.transforms._buffer = stamped_.data();
+  message_.transforms._release = false;
+}
+
 DiagnosticArrayMessage::DiagnosticArrayMessage(DiagnosticsReport report) : report_(std::move(report)) {
   values_.resize(report_.status.size());
   status_.resize(report_.status.size());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/action_chunk.hpp"
+#include "core/frame_transform.hpp"
 #include "core/se2.hpp"
 #include "daemon/api/diagnostics.hpp"
 #include "drivers/dds/dds_messages.hpp"
@@ -33,6 +34,20 @@ class PathMessage {
   std::string frame_;
   std::vector<dds::msg::PoseStamped> poses_;
   dds::msg::Path path_{};
+};
+
+// tf2_msgs/TFMessage: the transforms, all stamped `stamp`.
+class TfMessage {
+ public:
+  TfMessage(std::vector<FrameTransform> transforms, const dds::msg::Time& stamp);
+  const dds::msg::TFMessage& message() const { return message_; }
+  TfMessage(const TfMessage&) = delete;
+  TfMessage& operator=(const TfMessage&) = delete;
+
+ private:
+  std::vector<FrameTransform> transforms_;
+  std::vector<dds::msg::TransformStamped> stamped_;
+  dds::msg::TFMessage message_{};
 };
 
 class DiagnosticArrayMessage {

@@ -1,6 +1,7 @@
 // Checks across sections: values that each read fine alone but together describe a robot the daemon
-// cannot run safely. Each error names the key to change, with its file and line. One default is
-// resolved here too: where the daemon's odometry would go (api.odom_topic).
+// cannot run safely. Each error names the key to change, with its file and line. Two defaults that
+// depend on the platform are resolved here too: where the daemon's odometry would go
+// (api.odom_topic), and whether it publishes odom → base_link (api.publish_tf).
 #include <array>
 #include <iomanip>
 #include <sstream>
@@ -85,7 +86,8 @@ void check_odometry_topic(ConfigNode& root, DaemonConfig& config) {
     feedback = p.unitree_go2.state_topic;
     key = "platform.unitree_go2.state_topic";
   }
-  if (feedback.empty() || feedback != config.api.odom_topic) return;
+  if (feedback.empty() || feedback != api::namespaced(config.api.ros_namespace, config.api.odom_topic))
+    return;
   ConfigNode api = root.child("api");
   if (!api.has("odom_topic")) {
     config.api.odom_topic = kOdomTopicBesideTheBase;
@@ -95,12 +97,21 @@ void check_odometry_topic(ConfigNode& root, DaemonConfig& config) {
                              ", the robot's feedback: the daemon would read its own odometry as the robot's");
 }
 
+// A ROS 2 base's driver publishes odom → base_link itself: two publishers of one transform make tf
+// jump between them, so the daemon's is off unless api.publish_tf asks for it.
+void resolve_tf_default(ConfigNode& root, DaemonConfig& config) {
+  if (config.platform.type == "ros2_cmd_vel" && !root.child("api").has("publish_tf")) {
+    config.api.publish_tf = false;
+  }
+}
+
 }  // namespace
 
 void check_consistency(ConfigNode& root, DaemonConfig& config) {
   check_rates(root, config);
   check_jetauto_baud(root, config);
   check_odometry_topic(root, config);
+  resolve_tf_default(root, config);
 }
 
 }  // namespace robostral::config

@@ -39,17 +39,22 @@ Result<std::unique_ptr<ApiClient>> ApiClient::open(const ApiClientOptions& optio
   client->participant_ = std::move(participant).value();
   client->timeout_ = seconds(options.timeout_s);
   client->security_ = config.security.enabled();
+  client->ros_namespace_ = options.ros_namespace;
   dds::Participant& p = *client->participant_;
   using dds::QosProfile;
+  const auto ns = [&options](std::string_view topic) {
+    return api::namespaced(options.ros_namespace, topic);
+  };
   auto instruction =
-      dds::Writer<dds::msg::String>::create(p, api::kInstructionTopic, QosProfile::kRosDefault);
-  auto cancel = dds::Writer<dds::msg::Empty>::create(p, api::kCancelTopic, QosProfile::kRosDefault);
-  auto estop = dds::Writer<dds::msg::Bool>::create(p, api::kEstopTopic, QosProfile::kRosDefault);
-  auto release = dds::Writer<dds::msg::Empty>::create(p, api::kEstopReleaseTopic, QosProfile::kRosDefault);
-  auto teleop = dds::Writer<dds::msg::Twist>::create(p, api::kTeleopTopic, QosProfile::kRosDefault);
-  auto status = dds::Reader<dds::msg::String>::create(p, api::kStatusTopic, QosProfile::kRosDefault);
+      dds::Writer<dds::msg::String>::create(p, ns(api::kInstructionTopic), QosProfile::kRosDefault);
+  auto cancel = dds::Writer<dds::msg::Empty>::create(p, ns(api::kCancelTopic), QosProfile::kRosDefault);
+  auto estop = dds::Writer<dds::msg::Bool>::create(p, ns(api::kEstopTopic), QosProfile::kRosDefault);
+  auto release =
+      dds::Writer<dds::msg::Empty>::create(p, ns(api::kEstopReleaseTopic), QosProfile::kRosDefault);
+  auto teleop = dds::Writer<dds::msg::Twist>::create(p, ns(api::kTeleopTopic), QosProfile::kRosDefault);
+  auto status = dds::Reader<dds::msg::String>::create(p, ns(api::kStatusTopic), QosProfile::kRosDefault);
   auto diagnostics =
-      dds::Reader<dds::msg::DiagnosticArray>::create(p, api::kDiagnosticsTopic, QosProfile::kRosDefault);
+      dds::Reader<dds::msg::DiagnosticArray>::create(p, ns(api::kDiagnosticsTopic), QosProfile::kRosDefault);
   for (const Status& s : {instruction.status(), cancel.status(), estop.status(), release.status(),
                           teleop.status(), status.status(), diagnostics.status()}) {
     if (!s) return Status(s.code(), "DDS: " + s.message());
@@ -68,7 +73,8 @@ std::string ApiClient::no_daemon(const std::string& topic, const std::string& wh
   return "no robostral-navd answered on DDS domain " + std::to_string(domain()) + ": " + what + " on " +
          topic + " within " + std::to_string(static_cast<int>(to_seconds(timeout_))) +
          " s (is the daemon running with dds.enabled on this domain, and can DDS reach it: --domain, "
-         "--loopback, --interface, --peer?" +
+         "--loopback, --interface, --peer? Is --namespace its api.namespace" +
+         (ros_namespace_.empty() ? std::string(" (none given)") : " (" + ros_namespace_ + ")") + "?" +
          (security_ ? " With DDS Security: are this --security certificate and the daemon's signed by the "
                       "same CA, and do the permissions allow this topic?)"
                     : " A daemon with dds.security answers only to --security with a valid certificate.)");
@@ -132,13 +138,12 @@ Result<nlohmann::json> ApiClient::next_status(Duration timeout) {
     if (got) {
       nlohmann::json parsed = nlohmann::json::parse(newest, nullptr, false);
       if (parsed.is_discarded() || !parsed.is_object()) {
-        return Status(StatusCode::kParseError,
-                      "the status on " + std::string(api::kStatusTopic) + " is not JSON");
+        return Status(StatusCode::kParseError, "the status on " + status_.topic() + " is not JSON");
       }
       return parsed;
     }
     if (monotonic_now() > give_up) {
-      return Status(StatusCode::kTimeout, no_daemon(api::kStatusTopic, "no status"));
+      return Status(StatusCode::kTimeout, no_daemon(status_.topic(), "no status"));
     }
     pause();
   }
@@ -153,7 +158,7 @@ Result<api::DiagnosticsReport> ApiClient::next_diagnostics(Duration timeout) {
     });
     if (newest) return *newest;
     if (monotonic_now() > give_up) {
-      return Status(StatusCode::kTimeout, no_daemon(api::kDiagnosticsTopic, "no diagnostics"));
+      return Status(StatusCode::kTimeout, no_daemon(diagnostics_.topic(), "no diagnostics"));
     }
     pause();
   }

@@ -1,7 +1,8 @@
 // ApiClient: robostral-nav's side of the daemon's DDS API. It joins the daemon's domain, sends the
 // commands (waiting for the daemon's reader first, and for its acknowledgement after, so a one-shot
 // message is neither sent into the void nor lost when the process exits) and reads the status and
-// diagnostics. Every error names the domain and the topic and says what to check.
+// diagnostics. Every error names the domain and the topic and says what to check. With a namespace
+// (--namespace robot1) it talks to the daemon whose api.namespace it is, and to no other.
 #pragma once
 
 #include <memory>
@@ -23,6 +24,7 @@ struct ApiClientOptions {
   std::string interface;  // like dds.interface
   std::vector<std::string> peers;  // like dds.peers (turns multicast off)
   std::string security_file;       // DDS Security: a YAML file with the keys of dds.security
+  std::string ros_namespace;       // the daemon's api.namespace, normalised ("/robot1"); "" for none
   double timeout_s = 3.0;          // how long to wait for the daemon
 };
 
@@ -54,6 +56,7 @@ class ApiClient {
 
   std::unique_ptr<dds::Participant> participant_;
   Duration timeout_ = 0;
+  std::string ros_namespace_;
   bool security_ = false;  // DDS Security on: a silent daemon may be one that refused our certificate
   dds::Writer<dds::msg::String> instruction_;
   dds::Writer<dds::msg::Empty> cancel_;

@@ -5,7 +5,11 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <string>
 #include <thread>
+
+#include "daemon/api/api_topics.hpp"
 
 namespace robostral::nav {
 namespace {
@@ -23,6 +27,18 @@ void add_dds_options(CLI::App* cmd, ApiClientOptions& o) {
   cmd->add_option("--interface", o.interface, "Network interface for DDS (as dds.interface)");
   cmd->add_option("--peer", o.peers, "Unicast discovery peer (repeatable; turns multicast off)");
   cmd->add_option("--timeout", o.timeout_s, "Seconds to wait for the daemon (default 3)");
+  // A bad namespace is a usage error (exit 2); a good one is normalised to "/robot1" here.
+  const CLI::Validator ros_namespace(
+      [](std::string& text) {
+        const std::optional<std::string> normalised = api::normalise_namespace(text);
+        if (!normalised) return "not a ROS 2 namespace like robot1 or /fleet/robot1: '" + text + "'";
+        text = *normalised;
+        return std::string();
+      },
+      "NAMESPACE");
+  cmd->add_option("--namespace", o.ros_namespace,
+                  "The daemon's api.namespace (robot1: its topics are /robot1/robostral/status, ...)")
+      ->transform(ros_namespace);
   cmd->add_option("--security", o.security_file,
                   "DDS Security: a YAML file with the keys of dds.security (scripts/dds-security-certs "
                   "writes one per participant)")

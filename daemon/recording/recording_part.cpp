@@ -71,6 +71,8 @@ void RecordingPart::register_topics(RecordSink& sink) {
   vlm_ch_ = add("/robostral/vlm", string_schema());
   image_ch_ = add("/camera/image/compressed", compressed_image_schema());
   diag_ch_ = add("/diagnostics", diagnostic_array_schema());
+  tf_ch_ = add("/tf", tf_message_schema());
+  tf_static_ch_ = add("/tf_static", tf_message_schema());
 }
 
 RecordingCounters RecordingPart::counters() const {
@@ -107,6 +109,10 @@ void RecordingPart::write(std::uint16_t channel, Timestamp t, std::vector<std::u
     const std::string json =
         recorded_config_json(runtime_.config(), runtime_.platform().capabilities(), wall_offset_);
     write(config_ch_, t, encode_string(json), true);
+    const ApiConfig& api = runtime_.config().api;
+    const auto mount = camera_mount_transforms(runtime_.config().camera.geometry.mount, api.base_frame,
+                                               api.camera_frame, api.camera_optical_frame);
+    write(tf_static_ch_, t, encode_tf_message(stamp_of(t), mount), true);
   }
   (void)writer_->push(channel, t + wall_offset_, std::move(data),
                       latched);  // a drop is counted by the writer
@@ -119,8 +125,12 @@ void RecordingPart::on_telemetry(const ControlTelemetry& record) {
   state.stamp = record.stamp;
   state.pose = record.pose;
   state.twist = record.measured;
-  write(odom_ch_, record.stamp, encode_odometry(stamp_of(record.stamp), "odom", "base_link", state));
-  write(cmd_ch_, record.stamp, encode_twist_stamped(stamp_of(record.stamp), "base_link", record.command));
+  const ApiConfig& api = runtime_.config().api;
+  const RosTime stamp = stamp_of(record.stamp);
+  write(odom_ch_, record.stamp, encode_odometry(stamp, api.odom_frame, api.base_frame, state));
+  const FrameTransform base[] = {planar_transform(api.odom_frame, api.base_frame, record.pose)};
+  write(tf_ch_, record.stamp, encode_tf_message(stamp, base));
+  write(cmd_ch_, record.stamp, encode_twist_stamped(stamp, api.base_frame, record.command));
 }
 
 void RecordingPart::record_frame(const Frame& frame) {
@@ -136,7 +146,8 @@ void RecordingPart::record_frame(const Frame& frame) {
     recorded_order_.erase(recorded_order_.begin());
   }
   write(image_ch_, frame.capture_time,
-        encode_compressed_image(stamp_of(frame.capture_time), runtime_.config().camera.name, "jpeg", jpeg));
+        encode_compressed_image(stamp_of(frame.capture_time), runtime_.config().api.camera_optical_frame,
+                                "jpeg", jpeg));
   ++frames_;
 }
 
@@ -171,7 +182,7 @@ void RecordingPart::record_plan(const PlannedChunk& plan) {
   const ActionChunk& chunk = plan.chunk;
   path_scratch_.clear();
   for (std::size_t i = 0; i < chunk.count; ++i) path_scratch_.push_back(plan.origin.compose(chunk.poses[i]));
-  write(plan_ch_, chunk.t0, encode_path(stamp_of(chunk.t0), "odom", path_scratch_));
+  write(plan_ch_, chunk.t0, encode_path(stamp_of(chunk.t0), runtime_.config().api.odom_frame, path_scratch_));
   const nlohmann::json meta = {
       {"seq", chunk.seq},     {"waypoint_seq", chunk.waypoint_seq},
       {"t0", chunk.t0},       {"dt", chunk.dt},
@@ -185,7 +196,7 @@ void RecordingPart::record_waypoint(const Waypoint& waypoint) {
   const Pose2 origin = base ? *base : runtime_.snapshot().pose;
   const Pose2 target = origin.compose({waypoint.dx_m, waypoint.dy_m, waypoint.dtheta_rad});
   write(waypoint_ch_, waypoint.context_time,
-        encode_pose_stamped(stamp_of(waypoint.context_time), "odom", target));
+        encode_pose_stamped(stamp_of(waypoint.context_time), runtime_.config().api.odom_frame, target));
 }
 
 void RecordingPart::record_state(Timestamp now) {

@@ -3,6 +3,8 @@
 //   /robostral/config          std_msgs/String JSON   the settings replay needs (latched: every file)
 //   /robostral/state           std_msgs/String JSON   lifecycle state and reason, on change (latched)
 //   /odom                      nav_msgs/Odometry      every control tick (pose, measured twist)
+//   /tf                        tf2_msgs/TFMessage     every control tick: odom → base_link
+//   /tf_static                 tf2_msgs/TFMessage     base_link → camera_link → optical frame (latched)
 //   /cmd_vel                   geometry_msgs/TwistStamped  every control tick (the command sent)
 //   /robostral/plan            nav_msgs/Path          every chunk, in the odometry frame
 //   /robostral/chunk           std_msgs/String JSON   every chunk's seq, waypoint, t0, dt and origin
@@ -11,6 +13,9 @@
 //   /camera/image/compressed   sensor_msgs/CompressedImage  JPEG at recording.camera_rate_hz, and
 //                                                     every frame a VLM call was made on
 //   /diagnostics               diagnostic_msgs/DiagnosticArray  at 1 Hz
+// Frame ids are the api section's (api.odom_frame, ...), the camera's frames stamped on its images, so
+// that Foxglove's 3D panel places robot, plan and camera from the recording alone; /tf and /tf_static
+// are recorded whether or not the DDS API publishes them.
 // Log time and header stamps are wall-clock time (what ROS and Foxglove show): the data's time on the
 // runtime's clock (capture, tick, chunk t0, answer) plus one offset, wall minus runtime clock,
 // measured when the part is made and carried in /robostral/config (clock.wall_minus_monotonic_ns), so
@@ -98,7 +103,7 @@ class RecordingPart final : public IoPart {
   std::vector<std::pair<std::string, std::uint16_t>> topics_;
   // The channels' ids, which the constructor assigns.
   std::uint16_t config_ch_ = 0, state_ch_ = 0, odom_ch_ = 0, cmd_ch_ = 0, plan_ch_ = 0, chunk_ch_ = 0,
-                waypoint_ch_ = 0, vlm_ch_ = 0, image_ch_ = 0, diag_ch_ = 0;
+                waypoint_ch_ = 0, vlm_ch_ = 0, image_ch_ = 0, diag_ch_ = 0, tf_ch_ = 0, tf_static_ch_ = 0;
 
   bool started_ = false;
   bool stopped_ = false;

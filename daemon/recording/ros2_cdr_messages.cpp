@@ -143,6 +143,19 @@ const MessageSchema& diagnostic_array_schema() {
   return schema;
 }
 
+const MessageSchema& tf_message_schema() {
+  static const std::string definition =
+      "geometry_msgs/TransformStamped[] transforms\n" +
+      dependency("geometry_msgs/TransformStamped",
+                 "std_msgs/Header header\nstring child_frame_id\nTransform transform\n") +
+      header_dependencies() +
+      dependency("geometry_msgs/Transform", "Vector3 translation\nQuaternion rotation\n") +
+      vector3_dependencies() +
+      dependency("geometry_msgs/Quaternion", "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n");
+  static const MessageSchema schema{"tf2_msgs/msg/TFMessage", definition};
+  return schema;
+}
+
 std::vector<std::uint8_t> encode_string(std::string_view text) {
   CdrWriter w;
   w.write_string(text);
@@ -218,6 +231,18 @@ std::vector<std::uint8_t> encode_diagnostic_array(RosTime stamp, std::span<const
       w.write_string(key);
       w.write_string(value);
     }
+  }
+  return w.take();
+}
+
+std::vector<std::uint8_t> encode_tf_message(RosTime stamp, std::span<const FrameTransform> transforms) {
+  CdrWriter w;
+  w.write_sequence_length(transforms.size());
+  for (const FrameTransform& t : transforms) {
+    write_header(w, stamp, t.parent);
+    w.write_string(t.child);
+    for (double v : {t.translation.x(), t.translation.y(), t.translation.z()}) w.write(v);
+    for (double v : {t.rotation.x(), t.rotation.y(), t.rotation.z(), t.rotation.w()}) w.write(v);
   }
   return w.take();
 }

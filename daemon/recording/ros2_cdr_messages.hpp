@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/base_state.hpp"
+#include "core/frame_transform.hpp"
 #include "core/se2.hpp"
 
 namespace robostral::recording {
@@ -40,6 +41,7 @@ const MessageSchema& twist_schema();
 const MessageSchema& twist_stamped_schema();
 const MessageSchema& pose_stamped_schema();
 const MessageSchema& diagnostic_array_schema();
+const MessageSchema& tf_message_schema();
 
 std::vector<std::uint8_t> encode_string(std::string_view text);
 std::vector<std::uint8_t> encode_compressed_image(RosTime stamp, std::string_view frame_id,
@@ -52,5 +54,7 @@ std::vector<std::uint8_t> encode_twist(const Twist2& twist);
 std::vector<std::uint8_t> encode_twist_stamped(RosTime stamp, std::string_view frame_id, const Twist2& twist);
 std::vector<std::uint8_t> encode_pose_stamped(RosTime stamp, std::string_view frame_id, const Pose2& pose);
 std::vector<std::uint8_t> encode_diagnostic_array(RosTime stamp, std::span<const DiagnosticEntry> entries);
+// tf2_msgs/TFMessage: every transform stamped `stamp`.
+std::vector<std::uint8_t> encode_tf_message(RosTime stamp, std::span<const FrameTransform> transforms);
 
 }  // namespace robostral::recording

@@ -11,6 +11,7 @@ set(ROBOSTRAL_DDS_IDL
   idl/nav_msgs.idl
   idl/sensor_msgs.idl
   idl/diagnostic_msgs.idl
+  idl/tf2_msgs.idl
   idl/unitree_api.idl
   idl/unitree_go.idl
   idl/px4_msgs.idl)

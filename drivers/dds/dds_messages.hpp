@@ -11,6 +11,7 @@
 #include "px4_msgs.h"
 #include "sensor_msgs.h"
 #include "std_msgs.h"
+#include "tf2_msgs.h"
 #include "unitree_api.h"
 #include "unitree_go.h"
 
@@ -32,6 +33,9 @@ namespace robostral::dds {
   X(Pose, geometry_msgs_msg_dds__Pose_)                               \
   X(PoseStamped, geometry_msgs_msg_dds__PoseStamped_)                 \
   X(PoseWithCovariance, geometry_msgs_msg_dds__PoseWithCovariance_)   \
+  X(Transform, geometry_msgs_msg_dds__Transform_)                     \
+  X(TransformStamped, geometry_msgs_msg_dds__TransformStamped_)       \
+  X(TFMessage, tf2_msgs_msg_dds__TFMessage_)                          \
   X(TwistWithCovariance, geometry_msgs_msg_dds__TwistWithCovariance_) \
   X(Odometry, nav_msgs_msg_dds__Odometry_)                            \
   X(Path, nav_msgs_msg_dds__Path_)                                    \

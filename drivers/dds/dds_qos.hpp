@@ -12,6 +12,9 @@ namespace robostral::dds {
 enum class QosProfile {
   kRosDefault,  // reliable, volatile, keep-last 10 (rclcpp's default)
   kSensorData,  // best-effort, volatile, keep-last 5 (rclcpp's SensorDataQoS); matches any writer
+  // reliable, transient-local, keep-last 1 (tf2_ros's static broadcaster): a reader that joins
+  // later still gets the last sample, if it asks for transient-local too.
+  kLatched,
 };
 
 struct QosDeleter {

@@ -1,4 +1,5 @@
-# DDS layer tests (drivers/dds): loopback DDS, one domain id per test case (100..139; bench_dds uses 199).
+# DDS layer tests (drivers/dds): loopback DDS, one domain id per test case (100..139 and 63; bench_dds
+# uses 199).
 robostral_test(NAME dds_layer_test SOURCES dds_layer_test.cpp
   LIBS robostral_drivers_dds LABEL integration TSAN TIMEOUT 120)
 robostral_test(NAME dds_messages_test SOURCES dds_messages_test.cpp

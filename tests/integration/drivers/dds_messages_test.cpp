@@ -86,6 +86,7 @@ TEST(DdsMessages, TypeNamesAreRos2Names) {
   EXPECT_STREQ(DdsType<msg::Twist>::descriptor()->m_typename, "geometry_msgs::msg::dds_::Twist_");
   EXPECT_STREQ(DdsType<msg::Odometry>::descriptor()->m_typename, "nav_msgs::msg::dds_::Odometry_");
   EXPECT_STREQ(DdsType<msg::Empty>::descriptor()->m_typename, "std_msgs::msg::dds_::Empty_");
+  EXPECT_STREQ(DdsType<msg::TFMessage>::descriptor()->m_typename, "tf2_msgs::msg::dds_::TFMessage_");
   EXPECT_STREQ(DdsType<msg::UnitreeRequest>::descriptor()->m_typename, "unitree_api::msg::dds_::Request_");
   EXPECT_STREQ(DdsType<msg::SportModeState>::descriptor()->m_typename,
                "unitree_go::msg::dds_::SportModeState_");
@@ -157,6 +158,28 @@ TEST(DdsMessages, GeometryTypesRoundTrip) {
   twist_cov.twist = twist;
   twist_cov.covariance[35] = 9.0;
   round_trip(*participant, twist_cov, "twist_with_covariance");
+}
+
+TEST(DdsMessages, TfTypesRoundTrip) {
+  auto participant = loopback_participant(63);
+  ASSERT_NE(participant, nullptr);
+  msg::TransformStamped transforms[2] = {};
+  transforms[0].header.stamp = {1700000000, 5};
+  transforms[0].header.frame_id = text("odom");
+  transforms[0].child_frame_id = text("base_link");
+  transforms[0].transform.translation = {1.0, -2.0, 0.0};
+  transforms[0].transform.rotation = {0.0, 0.0, 0.6, 0.8};
+  transforms[1].header.frame_id = text("base_link");
+  transforms[1].child_frame_id = text("camera_link");
+  transforms[1].transform.rotation.w = 1.0;
+  round_trip(*participant, transforms[0], "transform_stamped");
+  round_trip(*participant, transforms[0].transform, "transform");
+  msg::TFMessage tf{};
+  tf.transforms._length = 2;
+  tf.transforms._maximum = 2;
+  tf.transforms._buffer = transforms;
+  tf.transforms._release = false;
+  round_trip(*participant, tf, "tf");
 }
 
 TEST(DdsMessages, NavSensorAndDiagnosticTypesRoundTrip) {

@@ -1,12 +1,14 @@
 // The daemon's DDS API against a whole Runtime on the simulated robot in simulated time (the API runs
 // in SimScheduler's after-io hook, as DaemonIo runs it after io_step), with a test peer on the same
-// loopback participant: commands in, /odom, /robostral/plan, /robostral/waypoint, /robostral/status
-// and /diagnostics out. Domains 164..169, 177 and 178.
+// loopback participant: commands in, /odom, /tf, /tf_static, /robostral/plan, /robostral/waypoint,
+// /robostral/status and /diagnostics out, under a namespace too. Domains 164..169, 177, 178 and 61..62, 65.
+#include <dds/ddsi/ddsi_serdata.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -16,6 +18,7 @@
 #include "daemon/api/api_topics.hpp"
 #include "daemon/api/daemon_api.hpp"
 #include "daemon/api/ros_api_messages.hpp"
+#include "daemon/recording/ros2_cdr_messages.hpp"
 #include "daemon/runtime/make_runtime_policy.hpp"
 #include "daemon/runtime/runtime.hpp"
 #include "daemon/runtime/sim_scheduler.hpp"
@@ -98,20 +101,24 @@ class DaemonApiInSimulation : public ::testing::Test {
     });
     using dds::QosProfile;
     dds::Participant& p = *participant_;
-    instruction_ = dds::Writer<dds::msg::String>::create(p, api::kInstructionTopic).value();
-    cancel_ = dds::Writer<dds::msg::Empty>::create(p, api::kCancelTopic).value();
-    estop_ = dds::Writer<dds::msg::Bool>::create(p, api::kEstopTopic).value();
-    stale_estop_ = dds::Writer<dds::msg::Bool>::create(p, api::kEstopTopic).value();
-    release_ = dds::Writer<dds::msg::Empty>::create(p, api::kEstopReleaseTopic).value();
-    teleop_ = dds::Writer<dds::msg::Twist>::create(p, api::kTeleopTopic, QosProfile::kSensorData).value();
-    odom_ = dds::Reader<dds::msg::Odometry>::create(p, api::kOdomTopic, QosProfile::kRosDefault).value();
-    plan_ = dds::Reader<dds::msg::Path>::create(p, api::kPlanTopic, QosProfile::kRosDefault).value();
+    const auto ns = [this](const char* topic) { return api::namespaced(config_.api.ros_namespace, topic); };
+    instruction_ = dds::Writer<dds::msg::String>::create(p, ns(api::kInstructionTopic)).value();
+    cancel_ = dds::Writer<dds::msg::Empty>::create(p, ns(api::kCancelTopic)).value();
+    estop_ = dds::Writer<dds::msg::Bool>::create(p, ns(api::kEstopTopic)).value();
+    stale_estop_ = dds::Writer<dds::msg::Bool>::create(p, ns(api::kEstopTopic)).value();
+    release_ = dds::Writer<dds::msg::Empty>::create(p, ns(api::kEstopReleaseTopic)).value();
+    teleop_ = dds::Writer<dds::msg::Twist>::create(p, ns(api::kTeleopTopic), QosProfile::kSensorData).value();
+    odom_ = dds::Reader<dds::msg::Odometry>::create(p, ns(api::kOdomTopic), QosProfile::kRosDefault).value();
+    plan_ = dds::Reader<dds::msg::Path>::create(p, ns(api::kPlanTopic), QosProfile::kRosDefault).value();
     waypoint_ =
-        dds::Reader<dds::msg::PoseStamped>::create(p, api::kWaypointTopic, QosProfile::kRosDefault).value();
-    status_ = dds::Reader<dds::msg::String>::create(p, api::kStatusTopic, QosProfile::kRosDefault).value();
-    diagnostics_ =
-        dds::Reader<dds::msg::DiagnosticArray>::create(p, api::kDiagnosticsTopic, QosProfile::kRosDefault)
+        dds::Reader<dds::msg::PoseStamped>::create(p, ns(api::kWaypointTopic), QosProfile::kRosDefault)
             .value();
+    status_ =
+        dds::Reader<dds::msg::String>::create(p, ns(api::kStatusTopic), QosProfile::kRosDefault).value();
+    diagnostics_ =
+        dds::Reader<dds::msg::DiagnosticArray>::create(p, ns(api::kDiagnosticsTopic), QosProfile::kRosDefault)
+            .value();
+    tf_ = dds::Reader<dds::msg::TFMessage>::create(p, ns(api::kTfTopic), QosProfile::kRosDefault).value();
     ASSERT_TRUE(runtime_->start(clock_.now()));
   }
 
@@ -119,6 +126,7 @@ class DaemonApiInSimulation : public ::testing::Test {
     take_all(odom_, [&](const dds::msg::Odometry& m) {
       ++odom_count_;
       odom_last_ = dds::from_ros_pose(m.pose.pose);
+      odom_by_stamp_[dds::from_ros_time(m.header.stamp)] = odom_last_;
       EXPECT_STREQ(m.header.frame_id, "odom");
       EXPECT_STREQ(m.child_frame_id, "base_link");
     });
@@ -138,6 +146,16 @@ class DaemonApiInSimulation : public ::testing::Test {
     take_all(diagnostics_, [&](const dds::msg::DiagnosticArray& m) {
       ++diagnostics_count_;
       diagnostics_last_ = api::from_message(m);
+    });
+    take_all(tf_, [&](const dds::msg::TFMessage& m) {
+      ++tf_count_;
+      ASSERT_EQ(m.transforms._length, 1U);
+      const dds::msg::TransformStamped& t = m.transforms._buffer[0];
+      EXPECT_STREQ(t.header.frame_id, "odom");
+      EXPECT_STREQ(t.child_frame_id, "base_link");
+      const auto& q = t.transform.rotation;
+      tf_by_stamp_[dds::from_ros_time(t.header.stamp)] = {
+          t.transform.translation.x, t.transform.translation.y, dds::yaw_of(q.w, q.x, q.y, q.z)};
     });
   }
 
@@ -201,7 +219,10 @@ class DaemonApiInSimulation : public ::testing::Test {
   dds::Reader<dds::msg::PoseStamped> waypoint_;
   dds::Reader<dds::msg::String> status_;
   dds::Reader<dds::msg::DiagnosticArray> diagnostics_;
+  dds::Reader<dds::msg::TFMessage> tf_;
 
+  int tf_count_ = 0;
+  std::map<std::int64_t, Pose2> odom_by_stamp_, tf_by_stamp_;  // by header stamp, wall-clock ns
   int odom_count_ = 0, plan_count_ = 0, waypoint_count_ = 0, status_count_ = 0, diagnostics_count_ = 0;
   Pose2 odom_last_, plan_end_, waypoint_last_;
   std::uint32_t plan_poses_ = 0;
@@ -418,6 +439,149 @@ TEST_F(DaemonApiInSimulation, StatusAndDiagnosticsArePublishedWithPlausibleFigur
   EXPECT_EQ(value_of("robostral/drops", "telemetry_ring"), "0");
   EXPECT_EQ(value_of("robostral/faults", "control_faults"), "0");
   EXPECT_EQ(value_of("robostral/threads", "state"), "navigating");
+}
+
+// The serialised bytes (encapsulation header included) of the newest sample on a raw reader.
+std::vector<std::uint8_t> newest_wire_bytes(dds_entity_t reader) {
+  std::vector<std::uint8_t> bytes;
+  ddsi_serdata* data = nullptr;
+  dds_sample_info_t info;
+  while (dds_takecdr(reader, &data, 1, &info, DDS_ANY_STATE) == 1) {
+    bytes.resize(ddsi_serdata_size(data));
+    ddsi_serdata_to_ser(data, 0, bytes.size(), bytes.data());
+    ddsi_serdata_unref(data);
+  }
+  return bytes;
+}
+
+dds_entity_t raw_reader(dds::Participant& participant, const char* dds_topic, dds::QosProfile profile) {
+  const dds::QosPtr qos = dds::make_qos(profile);
+  const dds_entity_t topic = dds_create_topic(
+      participant.handle(), dds::DdsType<dds::msg::TFMessage>::descriptor(), dds_topic, nullptr, nullptr);
+  return dds_create_reader(participant.handle(), topic, qos.get(), nullptr);
+}
+
+std::vector<FrameTransform> transforms_of(const dds::msg::TFMessage& m) {
+  std::vector<FrameTransform> out;
+  for (std::uint32_t i = 0; i < m.transforms._length; ++i) {
+    const dds::msg::TransformStamped& t = m.transforms._buffer[i];
+    const auto& r = t.transform.rotation;
+    out.push_back({t.header.frame_id,
+                   t.child_frame_id,
+                   {t.transform.translation.x, t.transform.translation.y, t.transform.translation.z},
+                   Eigen::Quaterniond(r.w, r.x, r.y, r.z)});
+  }
+  return out;
+}
+
+recording::RosTime ros_time_of(const dds::msg::TFMessage& m) {
+  return {m.transforms._buffer[0].header.stamp.sec, m.transforms._buffer[0].header.stamp.nanosec};
+}
+
+// /tf: odom → base_link with every /odom, the same pose under the same stamp, the control tick's
+// on the wall clock; the bytes are the recorder's for the same transforms.
+TEST_F(DaemonApiInSimulation, TfCarriesTheOdometryStampedAsOdomIs) {
+  const std::int64_t started = wall_clock_now();
+  start(61);
+  const dds_entity_t wire = raw_reader(*participant_, "rt/tf", dds::QosProfile::kRosDefault);
+  ASSERT_GT(wire, 0);
+  drive({0.3, 0.0, 0.3}, seconds(2.0));
+  EXPECT_GT(tf_count_, 50);
+  EXPECT_EQ(tf_count_, odom_count_);
+  for (const auto& [stamp, pose] : tf_by_stamp_) {
+    ASSERT_TRUE(odom_by_stamp_.contains(stamp)) << stamp;
+    const Pose2& odom = odom_by_stamp_.at(stamp);
+    EXPECT_NEAR(pose.x, odom.x, 1e-12);
+    EXPECT_NEAR(pose.y, odom.y, 1e-12);
+    EXPECT_NEAR(pose.theta, odom.theta, 1e-12);
+  }
+  ASSERT_FALSE(tf_by_stamp_.empty());
+  EXPECT_GT(tf_by_stamp_.rbegin()->second.x, 0.1) << "it drove";
+  EXPECT_NEAR(static_cast<double>(tf_by_stamp_.begin()->first), static_cast<double>(started),
+              static_cast<double>(seconds(60.0)))
+      << "wall-clock stamps";
+
+  // One more io step, then the newest sample typed and as bytes: the same message.
+  std::optional<std::vector<std::uint8_t>> recorded;
+  scheduler_->set_after_io([&](Timestamp now) {
+    api_->step(now);
+    take_all(tf_, [&](const dds::msg::TFMessage& m) {
+      recorded = recording::encode_tf_message(ros_time_of(m), transforms_of(m));
+    });
+  });
+  (void)newest_wire_bytes(wire);
+  run(millis(20));
+  ASSERT_TRUE(recorded);
+  EXPECT_EQ(newest_wire_bytes(wire), *recorded) << "the recorder writes what the API sends";
+}
+
+// /tf_static: the camera's mount, to a reader that joins later (transient-local, as tf2_ros's static
+// broadcaster); no /tf where the platform's driver would publish odom → base_link itself.
+TEST_F(DaemonApiInSimulation, TfStaticReachesALateJoinerAndTfCanBeSwitchedOff) {
+  config_.camera.geometry.mount = {0.5, 0.2, 0.0, 0.0, 0.1, 0.0};  // 0.5 m up, pitched down, 0.1 m ahead
+  config_.api.publish_tf = false;
+  start(62);
+  run(seconds(1.0));
+  EXPECT_GT(odom_count_, 10);
+  EXPECT_EQ(tf_count_, 0) << "api.publish_tf: false";
+
+  auto late =
+      dds::Reader<dds::msg::TFMessage>::create(*participant_, api::kTfStaticTopic, dds::QosProfile::kLatched);
+  ASSERT_TRUE(late) << late.status().message();
+  const dds_entity_t wire = raw_reader(*participant_, "rt/tf_static", dds::QosProfile::kLatched);
+  std::vector<FrameTransform> got;
+  std::optional<std::vector<std::uint8_t>> recorded;
+  ASSERT_TRUE(dds::testing::eventually([&] {
+    late->take([&](const dds::msg::TFMessage& m, const dds_sample_info_t&) {
+      got = transforms_of(m);
+      recorded = recording::encode_tf_message(ros_time_of(m), got);
+    });
+    return !got.empty();
+  }));
+  ASSERT_EQ(got.size(), 2U);
+  EXPECT_EQ(got[0].parent, "base_link");
+  EXPECT_EQ(got[0].child, "camera_link");
+  EXPECT_TRUE(got[0].translation.isApprox(Eigen::Vector3d(0.1, 0.0, 0.5), 1e-12));
+  // Pitched down 0.2 rad: camera_link's x axis points forward and down.
+  const Eigen::Vector3d axis = got[0].rotation * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(axis.z(), -std::sin(0.2), 1e-12);
+  EXPECT_EQ(got[1].parent, "camera_link");
+  EXPECT_EQ(got[1].child, "camera_optical_frame");
+  ASSERT_TRUE(recorded);
+  std::vector<std::uint8_t> bytes;
+  ASSERT_TRUE(dds::testing::eventually([&] {
+    bytes = newest_wire_bytes(wire);
+    return !bytes.empty();
+  }));
+  EXPECT_EQ(bytes, *recorded) << "the recorder writes what the API sends";
+}
+
+// api.namespace: the whole API under /robot1 (tf included, as ROS 2 names a namespaced node's tf),
+// nothing on the plain names, where another robot's daemon may be.
+TEST_F(DaemonApiInSimulation, ANamespacePutsEveryTopicUnderIt) {
+  config_.api.ros_namespace = "/robot1";
+  start(65);
+  dds::Participant& p = *participant_;
+  auto plain_odom = dds::Reader<dds::msg::Odometry>::create(p, api::kOdomTopic, dds::QosProfile::kRosDefault);
+  auto plain_tf = dds::Reader<dds::msg::TFMessage>::create(p, api::kTfTopic, dds::QosProfile::kRosDefault);
+  auto plain_status =
+      dds::Reader<dds::msg::String>::create(p, api::kStatusTopic, dds::QosProfile::kRosDefault);
+  auto plain_instruction = dds::Writer<dds::msg::String>::create(p, api::kInstructionTopic);
+  ASSERT_TRUE(plain_odom && plain_tf && plain_status && plain_instruction);
+  EXPECT_EQ(plain_instruction->matched_readers(), 0U);
+  EXPECT_EQ(instruction_.topic(), "/robot1/robostral/instruction");
+  instruct("drive to the end of the corridor");
+  run(seconds(2.0));
+  EXPECT_EQ(runtime_->state(), LifecycleState::kNavigating);
+  EXPECT_EQ(status_last_["state"], "navigating");
+  EXPECT_GT(odom_count_, 50);
+  EXPECT_EQ(tf_count_, odom_count_);
+  EXPECT_GT(plan_count_, 0);
+  int plain = 0;
+  plain_odom->take([&](const dds::msg::Odometry&, const dds_sample_info_t&) { ++plain; });
+  plain_tf->take([&](const dds::msg::TFMessage&, const dds_sample_info_t&) { ++plain; });
+  plain_status->take([&](const dds::msg::String&, const dds_sample_info_t&) { ++plain; });
+  EXPECT_EQ(plain, 0);
 }
 
 }  // namespace

@@ -146,6 +146,16 @@ TEST_F(RecordedEpisode, EveryTopicReadsBackInFoxglovesReaderWithTheRecordersCoun
         const std::string text = message["data"]["data"];
         EXPECT_EQ(text.find("base64"), std::string::npos);
         EXPECT_NE(text.find("frame:cam0/"), std::string::npos);
+      } else if (message["topic"] == "/tf_static") {
+        // Foxglove's 3D panel places the camera from these: base → camera_link → optical frame.
+        const auto& transforms = message["data"]["transforms"];
+        ASSERT_EQ(transforms.size(), 2U);
+        EXPECT_EQ(transforms[0]["header"]["frame_id"], "base_link");
+        EXPECT_EQ(transforms[1]["child_frame_id"], "camera_optical_frame");
+      } else if (message["topic"] == "/tf") {
+        EXPECT_EQ(message["data"]["transforms"][0]["child_frame_id"], "base_link");
+      } else if (message["topic"] == "/camera/image/compressed") {
+        EXPECT_EQ(message["data"]["header"]["frame_id"], "camera_optical_frame");
       }
     }
   }
@@ -159,6 +169,11 @@ TEST_F(RecordedEpisode, EveryTopicReadsBackInFoxglovesReaderWithTheRecordersCoun
   EXPECT_EQ(schemas["/diagnostics"], "diagnostic_msgs/msg/DiagnosticArray");
   EXPECT_EQ(schemas["/robostral/plan"], "nav_msgs/msg/Path");
   EXPECT_EQ(schemas["/robostral/waypoint"], "geometry_msgs/msg/PoseStamped");
+  EXPECT_EQ(schemas["/tf"], "tf2_msgs/msg/TFMessage");
+  EXPECT_EQ(schemas["/tf_static"], "tf2_msgs/msg/TFMessage");
+  // Latched: at the start of every file.
+  EXPECT_EQ(counts["/tf_static"], result.recording_files.size());
+  EXPECT_EQ(counts["/tf"], counts["/odom"]);
   // 100 Hz odometry over the whole run.
   EXPECT_GE(counts["/odom"], static_cast<std::uint64_t>(kEpisodeSeconds * 100.0 * 0.9));
 }
