@@ -74,7 +74,8 @@ class TwoRobots : public ::testing::Test {
 TEST_F(TwoRobots, EachCommandReachesOnlyItsOwnDaemon) {
   start(robot1_, "bot-one", "robot1");
   start(robot2_, "bot-two", "/robot2");
-  nlohmann::json one, two;
+  nlohmann::json one;
+  nlohmann::json two;
   for (int i = 0; i < 10 && (one.is_null() || two.is_null()); ++i) {
     if (one.is_null()) one = status_of("robot1");
     if (two.is_null()) two = status_of("robot2");
