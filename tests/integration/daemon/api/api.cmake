@@ -1,4 +1,4 @@
-# The daemon's DDS API on loopback DDS (domains 164..169, 173..179, 61 and 62) and the command line against
+# The daemon's DDS API on loopback DDS (domains 164..169, 173..179, 61, 62, 64 and 65) and the command line against
 # a running robostral-navd.
 robostral_test(NAME daemon_api_sim_test SOURCES api/daemon_api_sim_test.cpp
                LIBS robostral_daemon_api robostral_recording robostral_sim_robot nlohmann_json::nlohmann_json
