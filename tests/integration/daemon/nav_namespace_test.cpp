@@ -103,7 +103,8 @@ TEST_F(TwoRobots, EachCommandReachesOnlyItsOwnDaemon) {
   run = nav("estop --timeout 1");
   EXPECT_EQ(run.code, 1) << run.output;
   EXPECT_NE(run.output.find("on /robostral/status"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("Is --namespace its api.namespace (none given)?"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("Is --namespace its api.namespace (none given)?"), std::string::npos)
+      << run.output;
   run = nav("status --namespace robot3 --timeout 1");
   EXPECT_EQ(run.code, 1) << run.output;
   EXPECT_NE(run.output.find("/robot3/robostral/status"), std::string::npos) << run.output;
