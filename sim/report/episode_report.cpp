@@ -261,7 +261,7 @@ std::string vlm_outcome_note(const std::vector<ModeResults>& runs) {
         static_cast<unsigned long long>(total.total_rejects()), reasons.c_str(),
         static_cast<unsigned long long>(total.timeouts), static_cast<unsigned long long>(total.http_errors),
         static_cast<unsigned long long>(total.unavailable), static_cast<unsigned long long>(total.oversized),
-        static_cast<unsigned long long>(unanswered + total.cancelled));
+        static_cast<unsigned long long>(unanswered) + static_cast<unsigned long long>(total.cancelled));
     out += line;
   }
   return out;
