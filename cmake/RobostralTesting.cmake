@@ -10,6 +10,31 @@
 # (missed_deadlines), which is the safety supervisor working, not a defect of the code under test.
 enable_testing()
 include(GoogleTest)
+
+# What every test's compile shares. Tests build at -O1 with line tables in a release build; the code
+# under test keeps the build's own flags, and a sanitized build is -O1 -g1 throughout. At
+# RelWithDebInfo's -O2 -g a test took twice as long to compile, and tests are half the tree. One
+# precompiled header of gtest, Eigen, nlohmann::json, OpenCV's core and the standard library is built
+# once and reused by every test: parsing those was a third of a test's compile. GCC takes a
+# precompiled header only from a compile with the same flags, so every test gets them from here.
+function(robostral_test_compile_settings target)
+  target_link_libraries(${target} PRIVATE robostral_options GTest::gtest Eigen3::Eigen nlohmann_json::nlohmann_json)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(${target} SYSTEM PRIVATE
+                             $<TARGET_PROPERTY:OpenCV::core,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_definitions(${target} PRIVATE ROBOSTRAL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  # At -O1 GCC 12 guesses wrong about std::optional (-Wmaybe-uninitialized, which its manual says
+  # depends on the optimisation, as in the sanitized build); the code under test keeps the warning.
+  target_compile_options(${target} PRIVATE "$<$<CONFIG:RelWithDebInfo,Release>:-O1;-g1>"
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+endfunction()
+file(WRITE ${CMAKE_BINARY_DIR}/robostral_test_pch.cpp "// The translation unit robostral_test_pch's header is built with.\n")
+add_library(robostral_test_pch OBJECT ${CMAKE_BINARY_DIR}/robostral_test_pch.cpp)
+robostral_test_compile_settings(robostral_test_pch)
+target_precompile_headers(robostral_test_pch PRIVATE
+  <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp> <opencv2/core.hpp>
+  <algorithm> <array> <atomic> <chrono> <cmath> <cstdint> <cstdlib> <cstring> <filesystem>
+  <fstream> <functional> <map> <memory> <optional> <sstream> <string> <thread> <vector>)
 function(robostral_test)
   cmake_parse_arguments(ARG "TSAN;REALTIME" "NAME;LABEL;TIMEOUT;FIXTURES" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_LABEL MATCHES "^(unit|integration|vm)$")
@@ -23,9 +48,9 @@ function(robostral_test)
     set_property(GLOBAL APPEND PROPERTY ROBOSTRAL_TSAN_TESTS ${ARG_NAME})
   endif()
   robostral_executable(${ARG_NAME} ${ARG_SOURCES})
-  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(${ARG_NAME} PRIVATE ROBOSTRAL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  robostral_test_compile_settings(${ARG_NAME})
+  target_precompile_headers(${ARG_NAME} REUSE_FROM robostral_test_pch)
   set(properties LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT})
   if(ARG_FIXTURES)
     list(APPEND properties FIXTURES_REQUIRED ${ARG_FIXTURES})

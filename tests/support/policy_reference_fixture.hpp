@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,7 +14,7 @@
 namespace robostral::testing {
 
 inline std::string policy_data(const std::string& name) {
-  return std::string(ROBOSTRAL_TEST_DATA) + "/policy/" + name;
+  return (std::filesystem::path(ROBOSTRAL_TEST_DATA) / "policy" / name).string();
 }
 
 inline nlohmann::json load_json(const std::string& name) {
