@@ -39,3 +39,4 @@ add_subdirectory(sim)
 add_subdirectory(systemd)
 add_subdirectory(models)  # the shipped policy model, installed under share/robostral/
 add_subdirectory(tests)
+include(cmake/RobostralPackaging.cmake)

@@ -46,15 +46,21 @@ function(robostral_library name)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE robostral_options ${ARG_PRIVATE})
 endfunction()
 
-# robostral_plugin(name entry.cpp library): lib<name>.so, a library the daemon opens at run time
-# (core/plugin_library.hpp). It exports only its entry point; the static `library` it wraps (built
-# position-independent) and the copy of core that comes with it stay its own. Installed to
-# lib/robostral/, where the installed daemon looks first.
+# robostral_plugin(name entry.cpp library [COMPONENT package]): lib<name>.so, a library the daemon
+# opens at run time (core/plugin_library.hpp). It exports only its entry point; the static `library`
+# it wraps (built position-independent) and the copy of core that comes with it stay its own.
+# Installed to lib/robostral/, where the installed daemon looks first, in the install component (the
+# Debian package, cmake/RobostralPackaging.cmake) named, by default navd.
 function(robostral_plugin name entry library)
+  cmake_parse_arguments(ARG "" "COMPONENT" "" ${ARGN})
+  if(NOT ARG_COMPONENT)
+    set(ARG_COMPONENT navd)
+  endif()
   add_library(${name} MODULE ${entry})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE robostral_options ${library})
   target_compile_options(${name} PRIVATE -fvisibility=hidden)
   target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL)
-  install(TARGETS ${name} LIBRARY DESTINATION lib/robostral)
+  install(TARGETS ${name} LIBRARY DESTINATION lib/robostral COMPONENT ${ARG_COMPONENT})
+  set_property(GLOBAL APPEND PROPERTY ROBOSTRAL_PLUGINS ${name})
 endfunction()

@@ -78,7 +78,7 @@ if(ROBOSTRAL_SIMULATOR)
 else()
   target_link_libraries(robostral-navd PRIVATE robostral_no_simulation_mode)
 endif()
-install(TARGETS robostral-navd RUNTIME DESTINATION bin)
+install(TARGETS robostral-navd RUNTIME DESTINATION bin COMPONENT navd)
 
 # robostral-nav, the operator's tool; its DDS API client is also the soak's (sim/commands/soak).
 robostral_library(robostral_api_client
@@ -95,4 +95,4 @@ robostral_executable(robostral-nav nav/nav_main.cpp nav/replay_command.cpp nav/a
                                    nav/calibrate_command.cpp)
 target_link_libraries(robostral-nav PRIVATE robostral_api_client robostral_replay robostral_daemon_service CLI11::CLI11
                                             nlohmann_json::nlohmann_json robostral_camera_calibration robostral_config)
-install(TARGETS robostral-nav RUNTIME DESTINATION bin)
+install(TARGETS robostral-nav RUNTIME DESTINATION bin COMPONENT tools)

@@ -34,7 +34,8 @@ if(ROBOSTRAL_TORCH AND Torch_FOUND)
     PUBLIC robostral_core
     PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
   set_target_properties(robostral_policy_torchscript PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  robostral_plugin(robostral_torchscript torchscript_plugin.cpp robostral_policy_torchscript)
+  # Its own package: a robot with the geometric policy needs neither it nor libtorch.
+  robostral_plugin(robostral_torchscript torchscript_plugin.cpp robostral_policy_torchscript COMPONENT torchscript)
   target_compile_definitions(robostral_policy PRIVATE
                              ROBOSTRAL_TORCHSCRIPT_BUILD_PATH="$<TARGET_FILE:robostral_torchscript>")
   add_dependencies(robostral_policy robostral_torchscript)  # whatever makes a policy can open it

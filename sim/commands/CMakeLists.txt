@@ -15,5 +15,5 @@ set_target_properties(robostral-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJEC
 target_compile_definitions(robostral-sim PRIVATE ROBOSTRAL_BUILD_TREE_NAVD="$<TARGET_FILE:robostral-navd>")
 add_dependencies(robostral-sim robostral-navd)
 if(ROBOSTRAL_SIMULATOR)  # without, its soak would find a daemon that refuses simulation
-  install(TARGETS robostral-sim RUNTIME DESTINATION bin)
+  install(TARGETS robostral-sim RUNTIME DESTINATION bin COMPONENT tools)
 endif()

@@ -13,3 +13,10 @@ set_tests_properties(systemd_examples PROPERTIES LABELS integration TIMEOUT 240)
 # robostral-nav built, as scripts/test does).
 add_test(NAME systemd_install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(systemd_install PROPERTIES LABELS integration TIMEOUT 120)
+
+# The Debian packages cpack makes of this build tree (needs everything built, as scripts/test does).
+# Not in a sanitized build: packages of sanitized binaries are no product.
+if(ROBOSTRAL_SANITIZE STREQUAL "")
+  add_test(NAME systemd_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(systemd_package PROPERTIES LABELS integration TIMEOUT 300)
+endif()

@@ -19,12 +19,12 @@ for f in bin/robostral-navd bin/robostral-nav bin/robostral-sim \
          share/robostral/policy/model.pt share/robostral/policy/policy.yaml; do
   [ -f "$prefix/$f" ] || fail "cmake --install did not install $f (got: $(cd "$prefix" && find . -type f | sort | tr '\n' ' '))"
 done
-# The unit names the configured prefix (CMAKE_INSTALL_PREFIX), not the one given to --install.
-grep -Eq "^ExecStart=/.*/bin/robostral-navd --config /etc/robostral-navd/config.yaml\$" \
+# The unit names the binaries where this install put them.
+grep -Fqx "ExecStart=$prefix/bin/robostral-navd --config /etc/robostral-navd/config.yaml" \
   "$prefix/lib/systemd/system/robostral-navd.service" ||
   fail "the installed unit does not run robostral-navd on /etc/robostral-navd/config.yaml"
 # After any end of the daemon, a crash or SIGKILL included, the platform's stop is sent on its own.
-grep -Eq "^ExecStopPost=/.*/bin/robostral-navd --safe-stop --config /etc/robostral-navd/config.yaml\$" \
+grep -Fqx "ExecStopPost=$prefix/bin/robostral-navd --safe-stop --config /etc/robostral-navd/config.yaml" \
   "$prefix/lib/systemd/system/robostral-navd.service" ||
   fail "the installed unit does not run robostral-navd --safe-stop after the daemon ends"
 # The libraries opened on demand export their one entry point (core/plugin_library.hpp).
@@ -40,8 +40,8 @@ cmp -s "$prefix/share/robostral/policy/model.pt" "$(dirname "$0")/../../../model
 # A bad configuration exits 2, which the unit's RestartPreventExitStatus keeps from restarting in a loop.
 grep -q "^RestartPreventExitStatus=2$" "$prefix/lib/systemd/system/robostral-navd.service" ||
   fail "the unit restarts on a bad configuration"
-ls "$prefix"/share/doc/*/README.md "$prefix"/share/doc/*/configuration.md >/dev/null 2>&1 ||
-  fail "README.md and configuration.md are not under share/doc"
+ls "$prefix"/share/doc/robostral-navd/README.md "$prefix"/share/doc/robostral-navd/configuration.md >/dev/null 2>&1 ||
+  fail "README.md and configuration.md are not under share/doc/robostral-navd"
 # An installed example is valid for the installed daemon.
 "$prefix/bin/robostral-navd" --check-config "$prefix/share/robostral-navd/examples/sim.yaml" >/dev/null 2>&1 ||
   fail "the installed sim example does not pass --check-config"
