@@ -37,7 +37,7 @@ robostral_library(robostral_recording
 
 robostral_library(robostral_runtime
   SOURCES runtime/runtime.cpp runtime/sim_scheduler.cpp runtime/make_runtime_policy.cpp runtime/runtime_threads.cpp runtime/make_platform.cpp
-          runtime/safe_stop.cpp runtime/dds_context.cpp
+          runtime/safe_stop.cpp runtime/dds_context.cpp runtime/camera_info_at_start.cpp
   PUBLIC robostral_config robostral_daemon_service robostral_controllers robostral_planner robostral_policy
          robostral_drivers_camera robostral_sim_robot robostral_platforms_jetauto robostral_platforms_odrive_diff
          robostral_platforms_agilex robostral_platforms_galaxea_r1 robostral_platforms_ros2_cmd_vel

@@ -14,6 +14,7 @@
 #include "daemon/config/daemon_config.hpp"
 #include "daemon/io/daemon_io.hpp"
 #include "daemon/io/make_io_parts.hpp"
+#include "daemon/runtime/camera_info_at_start.hpp"
 #include "daemon/runtime/dds_context.hpp"
 #include "daemon/runtime/make_platform.hpp"
 #include "daemon/runtime/make_runtime_policy.hpp"
@@ -181,6 +182,8 @@ int run_navd(const NavdOptions& options) {
 
   Result<DdsContext> dds = open_dds_if_needed(*config);
   if (!dds) return start_failed("DDS: " + dds.status().message());
+  // Before anything is built from the configuration: the policy keeps a pointer to its geometry.
+  if (dds->participant) take_intrinsics_from_camera_info(config->camera, *dds->participant);
   MonotonicClock clock;
   Result<std::unique_ptr<SimulationMode>> world = open_simulation(*config, clock);
   if (!world) return start_failed(world.status().message());

@@ -24,11 +24,13 @@ void read_camera(ConfigNode& node, CameraConfig& out) {
               "expected a ROS 2 topic name like /camera/image_raw/compressed, got '" + out.topic + "'");
   node.read_one_of("message", out.message, {"auto", "compressed", "raw"});
   node.read("max_stamp_age_s", out.max_stamp_age_s, 0.0, 60.0);
+  node.read("camera_info_timeout_s", out.camera_info_timeout_s, 0.0, 60.0);
   node.read("frozen_timeout_s", out.frozen_timeout_s, 0.0, 3600.0);
   node.read("max_read_failures", out.max_read_failures, 1, 1000);
   node.read("reopen_initial_s", out.reopen_initial_s, 0.01, 600.0);
   node.read("reopen_max_s", out.reopen_max_s, 0.01, 3600.0);
   node.read("store_frames", out.store_frames, 1, 1000);
+  out.intrinsics_in_file = node.has("intrinsics");
   read_camera_geometry(node, out.width, out.height, out.geometry);
   if (out.name.empty() || out.name.find('/') != std::string::npos)
     node.fail("name", "expected a non-empty name without '/', got '" + out.name + "'");

@@ -12,6 +12,7 @@ robostral_plugin(robostral_opencv_camera opencv_camera_plugin.cpp robostral_driv
 
 robostral_library(robostral_drivers_camera
   SOURCES camera_loop.cpp make_camera.cpp opencv_camera_library.cpp ros2_image_decode.cpp ros2_image_camera.cpp
+          camera_info_intrinsics.cpp camera_info_reader.cpp
   PUBLIC robostral_core robostral_drivers_dds OpenCV::core
   PRIVATE OpenCV::imgproc)
 target_compile_definitions(robostral_drivers_camera PRIVATE

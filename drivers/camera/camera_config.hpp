@@ -40,8 +40,12 @@ struct CameraConfig {
   double reopen_initial_s = 0.5;  // back-off before the first re-open, doubled after each failure
   double reopen_max_s = 8.0;      // the back-off never grows beyond this
   int store_frames = 16;          // frames kept in the frame store for the planner and policy
+  // source: ros2 without camera.intrinsics in the file: how long the daemon waits at start-up for
+  // the image topic's CameraInfo (camera_info_topic()) to take the intrinsics from; 0 never reads it.
+  double camera_info_timeout_s = 3.0;
   // camera.intrinsics and camera.mount (daemon/config/camera_geometry_section.cpp): pixel ↔ floor.
   CameraGeometry geometry;
+  bool intrinsics_in_file = false;  // the file has camera.intrinsics: they win over any CameraInfo
 };
 
 }  // namespace robostral

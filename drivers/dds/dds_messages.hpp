@@ -41,6 +41,8 @@ namespace robostral::dds {
   X(Path, nav_msgs_msg_dds__Path_)                                    \
   X(Image, sensor_msgs_msg_dds__Image_)                               \
   X(CompressedImage, sensor_msgs_msg_dds__CompressedImage_)           \
+  X(RegionOfInterest, sensor_msgs_msg_dds__RegionOfInterest_)         \
+  X(CameraInfo, sensor_msgs_msg_dds__CameraInfo_)                     \
   X(JointState, sensor_msgs_msg_dds__JointState_)                     \
   X(KeyValue, diagnostic_msgs_msg_dds__KeyValue_)                     \
   X(DiagnosticStatus, diagnostic_msgs_msg_dds__DiagnosticStatus_)     \

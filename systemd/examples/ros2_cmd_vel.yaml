@@ -28,6 +28,8 @@ camera:
   height: 480
   fps: 30
   max_stamp_age_s: 0.5
+  # No camera.intrinsics: start-up takes them from /camera/camera_info, waiting at most this long.
+  camera_info_timeout_s: 3.0
   mount:
     height_m: 0.4
     pitch_rad: 0.1

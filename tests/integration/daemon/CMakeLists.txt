@@ -32,6 +32,14 @@ robostral_test(NAME navd_shutdown_test SOURCES navd_shutdown_test.cpp
 target_compile_definitions(navd_shutdown_test PRIVATE ROBOSTRAL_NAVD="$<TARGET_FILE:robostral-navd>")
 add_dependencies(navd_shutdown_test robostral-navd)
 
+# `camera.source: ros2` takes its intrinsics from the driver's CameraInfo (domains 181, 182, 183, 185).
+robostral_test(NAME navd_camera_info_test SOURCES navd_camera_info_test.cpp
+               LIBS robostral_drivers_dds robostral_recording nlohmann_json::nlohmann_json OpenCV::imgcodecs
+                    OpenCV::core Threads::Threads
+               LABEL integration TSAN TIMEOUT 180)
+target_compile_definitions(navd_camera_info_test PRIVATE ROBOSTRAL_NAVD="$<TARGET_FILE:robostral-navd>")
+add_dependencies(navd_camera_info_test robostral-navd)
+
 # A recorded simulated episode: read back by Foxglove's reader, replayed, tampered with, and
 # recorded into a directory that cannot be written.
 robostral_test(NAME recorded_episode_test SOURCES recording/recorded_episode_test.cpp

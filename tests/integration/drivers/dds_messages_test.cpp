@@ -92,6 +92,7 @@ TEST(DdsMessages, TypeNamesAreRos2Names) {
                "unitree_go::msg::dds_::SportModeState_");
   EXPECT_STREQ(DdsType<msg::VehicleOdometry>::descriptor()->m_typename,
                "px4_msgs::msg::dds_::VehicleOdometry_");
+  EXPECT_STREQ(DdsType<msg::CameraInfo>::descriptor()->m_typename, "sensor_msgs::msg::dds_::CameraInfo_");
   // No XTypes type information: rmw_cyclonedds peers match on the type name alone.
   EXPECT_EQ(DdsType<msg::Twist>::descriptor()->type_information.sz, 0u);
 }
@@ -245,6 +246,40 @@ TEST(DdsMessages, NavSensorAndDiagnosticTypesRoundTrip) {
   diagnostics.status._length = diagnostics.status._maximum = 1;
   diagnostics.status._buffer = status;
   round_trip(*participant, diagnostics, "diagnostics");
+}
+
+// sensor_msgs/CameraInfo in ROS 2's field order: header, height, width, distortion_model, d, then
+// the fixed arrays k[9], r[9], p[12] (8-aligned), binning and the region of interest.
+TEST(DdsMessages, CameraInfoRoundTripsWithTheRos2Layout) {
+  auto participant = loopback_participant(115);
+  ASSERT_NE(participant, nullptr);
+  double d[5] = {-0.1, 0.02, 0.001, -0.002, 0.003};
+  msg::CameraInfo info{};
+  info.header.frame_id = text("cam");
+  info.height = 480;
+  info.width = 640;
+  info.distortion_model = text("plumb_bob");
+  info.d._length = info.d._maximum = 5;
+  info.d._buffer = d;
+  info.k[0] = 612.5;
+  info.k[8] = 1.0;
+  info.p[11] = 7.0;
+  info.binning_x = 1;
+  info.roi.width = 640;
+  info.roi.do_rectify = true;
+  const std::vector<unsigned char> bytes = round_trip(*participant, info, "camera_info");
+  // stamp 8, "cam" 4+4, height and width 8, "plumb_bob" 4+10, pad 2, d 4+4 (pad) + 40, k 72, r 72,
+  // p 96, binning 8, roi 16+1: 353 bytes, padded to 356.
+  ASSERT_EQ(bytes.size(), kHeader + 356);
+  double fx = 0.0;
+  std::memcpy(&fx, bytes.data() + kHeader + 88, sizeof fx);
+  EXPECT_DOUBLE_EQ(fx, 612.5);
+  double p11 = 0.0;
+  std::memcpy(&p11, bytes.data() + kHeader + 320, sizeof p11);
+  EXPECT_DOUBLE_EQ(p11, 7.0);
+  std::uint32_t roi_width = 0;
+  std::memcpy(&roi_width, bytes.data() + kHeader + 348, sizeof roi_width);
+  EXPECT_EQ(roi_width, 640U);
 }
 
 TEST(DdsMessages, UnitreeTypesRoundTripWithTheVendorLayout) {

@@ -1,5 +1,6 @@
-// The `camera` section's ROS 2 keys: topic, message, max_stamp_age_s; the Galaxea R1's head camera
-// as the default topic; message auto following image_transport's "/compressed" naming.
+// The `camera` section's ROS 2 keys: topic, message, max_stamp_age_s, camera_info_timeout_s; the
+// Galaxea R1's head camera as the default topic; message auto following image_transport's
+// "/compressed" naming; whether the file gives camera.intrinsics (they win over a CameraInfo).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -15,12 +16,29 @@ TEST(CameraRos2Section, EveryKeyIsRead) {
       "  source: ros2\n"
       "  topic: /front/image\n"
       "  message: compressed\n"
-      "  max_stamp_age_s: 0.2\n",
+      "  max_stamp_age_s: 0.2\n"
+      "  camera_info_timeout_s: 7.5\n",
       "cam.yaml");
   ASSERT_TRUE(config) << config.status().message();
   EXPECT_EQ(config->camera.topic, "/front/image");
   EXPECT_EQ(config->camera.message, "compressed");
   EXPECT_DOUBLE_EQ(config->camera.max_stamp_age_s, 0.2);
+  EXPECT_DOUBLE_EQ(config->camera.camera_info_timeout_s, 7.5);
+  EXPECT_FALSE(config->camera.intrinsics_in_file);
+}
+
+TEST(CameraRos2Section, IntrinsicsInTheFileAreMarkedAndTheTimeoutIsBounded) {
+  const Result<DaemonConfig> config =
+      parse_config("camera: {source: ros2, intrinsics: {fx: 400}}\n", "cam.yaml");
+  ASSERT_TRUE(config) << config.status().message();
+  EXPECT_TRUE(config->camera.intrinsics_in_file);
+  EXPECT_DOUBLE_EQ(config->camera.camera_info_timeout_s, 3.0);
+
+  const Result<DaemonConfig> negative =
+      parse_config("camera: {source: ros2, camera_info_timeout_s: -1}\n", "cam.yaml");
+  ASSERT_FALSE(negative);
+  EXPECT_NE(negative.status().message().find("camera.camera_info_timeout_s"), std::string::npos)
+      << negative.status().message();
 }
 
 TEST(CameraRos2Section, GalaxeaR1DefaultsToItsHeadCamera) {
