@@ -2,11 +2,15 @@
 # subcommand, registered in sim_main.cpp: eval, episodes, soak, dataset, rollouts.
 add_subdirectory(dataset)
 add_subdirectory(rollouts)
-robostral_executable(robostral-sim sim_main.cpp eval_command.cpp episodes_command.cpp rollouts_command.cpp
+# eval and episodes as a library: their tests run the commands' own code, compiled once.
+robostral_library(robostral_sim_eval_commands
+  SOURCES eval_command.cpp episodes_command.cpp
+  PUBLIC robostral_sim_episode_run robostral_sim_vlm_run CLI11::CLI11)
+robostral_executable(robostral-sim sim_main.cpp rollouts_command.cpp
                                    soak/soak_command.cpp soak/soak_setup.cpp soak/soak_run.cpp
                                    soak/soak_episodes.cpp soak/soak_fault_cycle.cpp soak/soak_daemon_view.cpp soak/soak_figures.cpp
                                    soak/soak_faults.cpp soak/navd_child.cpp soak/soak_report.cpp)
-target_link_libraries(robostral-sim PRIVATE robostral_sim_episode_run robostral_sim_dataset robostral_sim_rollouts robostral_api_client robostral_daemon_service
+target_link_libraries(robostral-sim PRIVATE robostral_sim_eval_commands robostral_sim_episode_run robostral_sim_dataset robostral_sim_rollouts robostral_api_client robostral_daemon_service
                                             CLI11::CLI11
                                             nlohmann_json::nlohmann_json)
 # Beside robostral-navd's build folder, not in it: the soak finds the daemon next to itself when

@@ -4,16 +4,13 @@ robostral_test(NAME soak_test SOURCES soak_test.cpp LIBS nlohmann_json::nlohmann
                LABEL integration REALTIME TIMEOUT 400)
 target_compile_definitions(soak_test PRIVATE ROBOSTRAL_SIM="$<TARGET_FILE:robostral-sim>")
 add_dependencies(soak_test robostral-navd robostral-sim)
-# `robostral-sim eval --policy both --fov-error 0.2` through the command's own source.
-robostral_test(NAME eval_policies_test
-               SOURCES eval_policies_test.cpp ${PROJECT_SOURCE_DIR}/sim/commands/eval_command.cpp
-               LIBS robostral_sim_episode_run robostral_sim_vlm_run CLI11::CLI11 LABEL integration TIMEOUT 300)
+# `robostral-sim eval --policy both --fov-error 0.2` through the command's own code.
+robostral_test(NAME eval_policies_test SOURCES eval_policies_test.cpp LIBS robostral_sim_eval_commands
+               LABEL integration TIMEOUT 300)
 # `robostral-sim eval --scene` and `episodes --scene` with generated scenes: the episodes split across
 # a scene list, and an episode file naming generated:S evaluated in teleport mode.
-robostral_test(NAME eval_scenes_test
-               SOURCES eval_scenes_test.cpp ${PROJECT_SOURCE_DIR}/sim/commands/eval_command.cpp
-                       ${PROJECT_SOURCE_DIR}/sim/commands/episodes_command.cpp
-               LIBS robostral_sim_episode_run robostral_sim_vlm_run CLI11::CLI11 LABEL integration TIMEOUT 300)
+robostral_test(NAME eval_scenes_test SOURCES eval_scenes_test.cpp LIBS robostral_sim_eval_commands
+               LABEL integration TIMEOUT 300)
 # `robostral-sim dataset policy`: repeatable bytes, --shard unions, shards Python's tarfile and
 # tools/policy/train.py read (Debian's python3-torch and python3-pil).
 add_test(NAME sim.dataset_command COMMAND /usr/bin/python3 -m unittest -v test_dataset_command
