@@ -8,6 +8,7 @@
 #include "daemon/navd.hpp"
 #include "daemon/runtime/safe_stop.hpp"
 #include "daemon/service/command_line.hpp"
+#include "daemon/simulation/simulation_mode.hpp"
 
 namespace {
 
@@ -18,6 +19,13 @@ int check_config(const std::string& path) {
   if (!config) {
     std::fprintf(stderr, "%s\n", config.status().message().c_str());
     return kExitConfigError;
+  }
+  if (config->simulation.enabled) {
+    const std::string unavailable = robostral::simulation_unavailable_reason();
+    if (!unavailable.empty()) {
+      std::fprintf(stderr, "%s: %s\n", path.c_str(), unavailable.c_str());
+      return kExitConfigError;
+    }
   }
   std::printf("%s: configuration is valid (platform %s)\n", path.c_str(), config->platform.type.c_str());
   return 0;

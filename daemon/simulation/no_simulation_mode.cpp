@@ -3,11 +3,14 @@
 
 namespace robostral {
 
+std::string simulation_unavailable_reason() {
+  return "simulation.enabled: this robostral-navd was built without the simulator "
+         "(-DROBOSTRAL_SIMULATOR=OFF); set simulation.enabled: false, or use a build with it";
+}
+
 Result<std::unique_ptr<SimulationMode>> make_simulation_mode(DaemonConfig& /*config*/,
                                                              const Clock& /*clock*/) {
-  return Status(StatusCode::kInvalidArgument,
-                "simulation.enabled: this robostral-navd was built without the simulator "
-                "(-DROBOSTRAL_SIMULATOR=OFF); set simulation.enabled: false, or use a build with it");
+  return Status(StatusCode::kInvalidArgument, simulation_unavailable_reason());
 }
 
 }  // namespace robostral

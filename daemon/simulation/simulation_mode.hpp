@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "controllers/platform_interface.hpp"
 #include "core/status.hpp"
@@ -43,5 +44,9 @@ class SimulationMode {
 // Checks that the configuration can be simulated, loads the scene and the episodes, starts the expert
 // VLM and points config.planner.url at it. Only with config.simulation.enabled.
 Result<std::unique_ptr<SimulationMode>> make_simulation_mode(DaemonConfig& config, const Clock& clock);
+
+// Why this robostral-navd cannot simulate (empty: it can), so that --check-config refuses a
+// simulation.enabled it could not start: a configuration error exits 2 before systemd starts it.
+std::string simulation_unavailable_reason();
 
 }  // namespace robostral

@@ -32,6 +32,10 @@ class WorldSimulation final : public SimulationMode {
 
 }  // namespace
 
+std::string simulation_unavailable_reason() {
+  return "";
+}
+
 Result<std::unique_ptr<SimulationMode>> make_simulation_mode(DaemonConfig& config, const Clock& clock) {
   Result<std::unique_ptr<sim::SimWorld>> world = sim::SimWorld::create(config, clock);
   if (!world) return world.status();

@@ -28,3 +28,6 @@ robostral_test(NAME dds_security_section_test SOURCES config/dds_security_sectio
 robostral_test(NAME shipped_model_test SOURCES config/shipped_model_test.cpp LIBS robostral_runtime LABEL unit)
 robostral_test(NAME camera_calibration_test SOURCES nav/camera_calibration_test.cpp
                LIBS robostral_camera_calibration robostral_config OpenCV::calib3d OpenCV::imgproc LABEL unit)
+# The seam's side in a build without the simulator (daemon/simulation/no_simulation_mode.cpp).
+robostral_test(NAME no_simulation_mode_test SOURCES simulation/no_simulation_mode_test.cpp
+               LIBS robostral_no_simulation_mode LABEL unit)
