@@ -17,7 +17,7 @@ Status refused(const std::string& why) {
   return Status(StatusCode::kInvalidArgument, why);
 }
 
-std::string size_text(std::uint32_t width, std::uint32_t height) {
+std::string size_text(std::int64_t width, std::int64_t height) {
   return std::to_string(width) + "x" + std::to_string(height);
 }
 
@@ -106,7 +106,7 @@ Result<CameraIntrinsics> intrinsics_from_camera_info(const dds::msg::CameraInfo&
   const CameraIntrinsics& size = configured.intrinsics;
   if (std::cmp_not_equal(info.width, size.width) || std::cmp_not_equal(info.height, size.height)) {
     return refused("CameraInfo is " + size_text(info.width, info.height) + ", camera.width x camera.height " +
-                   std::to_string(size.width) + "x" + std::to_string(size.height));
+                   size_text(size.width, size.height));
   }
   if (crops_or_bins(info)) {
     return refused("binning or a region of interest is set (the image is not the calibrated " +
